@@ -53,6 +53,12 @@ def run(p, options) -> CaseResult:
     if log:  # one line per execution, so tests can see which cases were (re)computed
         with open(log, "a") as fh:
             fh.write(f"{v.stiffness!r} {v.damping!r}\n")
+    env_log = os.environ.get("RAILDYN_TOY_ENV_LOG")
+    if env_log:  # the output limit this worker's simulations would have (raildyn sweep --max-output)
+        from raildyn.simulate import _max_output_bytes
+
+        with open(env_log, "a") as fh:
+            fh.write(f"{_max_output_bytes(None)!r}\n")
     if v.sleep:
         time.sleep(v.sleep)
     if v.fail_stiffness and math.isclose(v.stiffness, v.fail_stiffness, rel_tol=1e-12):

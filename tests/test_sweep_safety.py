@@ -134,3 +134,27 @@ def test_sweep_set_changes_the_base_set_like_run_set(tmp_path, capsys, monkeypat
     base = loads((tmp_path / "b" / "parameters.toml").read_text())
     assert base.get("damping") == 3000.0 and base.provenance["damping"] == "user: --set on the command line"
     assert read_netcdf(tmp_path / "b" / "results.nc").attrs["n_ok"] == 2
+
+
+def test_sweep_max_output_reaches_every_local_worker_and_bad_values_are_refused(tmp_path, capsys, monkeypatch):
+    """`raildyn sweep --max-output` (issue 11): the limit of `raildyn run --max-output`, seen by the spawned
+    workers' simulations; a value that is not a memory size, or a Dask cluster (whose workers have their own
+    environment), is bad input before anything runs."""
+    from raildyn.cli import EXIT_BAD_INPUT, main
+
+    monkeypatch.syspath_prepend(str(TESTS))
+    monkeypatch.setenv("PYTHONPATH", str(TESTS))
+    monkeypatch.setenv("RAILDYN_MAX_OUTPUT_BYTES", "1 GB")  # restored after the test: the CLI sets it
+    env_log = tmp_path / "env.log"
+    monkeypatch.setenv("RAILDYN_TOY_ENV_LOG", str(env_log))
+    f = tmp_path / "sw.toml"
+    f.write_text(SWEEP)
+    code = main(["-q", "sweep", str(f), "--out", str(tmp_path / "bad"), "--max-output", "2 kg"])
+    assert code == EXIT_BAD_INPUT and "--max-output '2 kg'" in capsys.readouterr().err
+    code = main(["-q", "sweep", str(f), "--out", str(tmp_path / "bad"), "--max-output", "2 GB",
+                 "--scheduler", "tcp://127.0.0.1:1"])
+    assert code == EXIT_BAD_INPUT and "RAILDYN_MAX_OUTPUT_BYTES" in capsys.readouterr().err
+    assert not (tmp_path / "bad").exists() and not env_log.exists()
+    code = main(["-q", "sweep", str(f), "--out", str(tmp_path / "ok"), "-w", "1", "--max-output", "3 GB"])
+    assert code == 0, capsys.readouterr().err
+    assert [float(x) for x in env_log.read_text().split()] == [3e9, 3e9]

@@ -22,6 +22,10 @@ def sweep_cmd(
     retry_failed: bool = typer.Option(False, "--retry-failed", help="Run again the cases that failed before."),
     set_: list[str] = typer.Option(None, "--set", help="Override a parameter of the base set: KEY=VALUE, as for "
                                    "'raildyn run' (a value with a dimension states its unit)."),
+    max_output: str = typer.Option(None, "--max-output", help="Largest memory one simulation's samples may take in a "
+                                   "local worker, e.g. '4 GB' (default 1 GB, or the environment variable "
+                                   "RAILDYN_MAX_OUTPUT_BYTES); a longer case fails before it runs. A Dask cluster's "
+                                   "workers read their own environment."),
 ):
     """Run every case of a sweep not already finished in DIR; collect DIR/results.nc.
 
@@ -30,6 +34,9 @@ def sweep_cmd(
 
     DIR must be new, empty or an earlier sweep's folder (marked by .raildyn-output.json): raildyn never deletes
     or overwrites files it did not write.
+
+    A case whose simulation would hold more samples than the output limit (--max-output) fails before it runs,
+    with what to change, in DIR/failures.log.
 
     Exit status: 0 all cases ok, 1 some cases failed or were lost (see DIR/failures.log), 2 bad input.
     """
@@ -47,6 +54,21 @@ def sweep_cmd(
             typer.echo(f"error: --set {s!r}: expected KEY=VALUE, e.g. --set suspension.damping='2 t*s/m'", err=True)
             raise typer.Exit(2)
         overrides[k.strip()] = v.strip()
+    if max_output is not None:
+        if scheduler:
+            typer.echo("error: --max-output sets the limit of local workers; a Dask cluster's workers read their own "
+                       "environment: start them with RAILDYN_MAX_OUTPUT_BYTES set (e.g. '4 GB')", err=True)
+            raise typer.Exit(2)
+        import os
+
+        from raildyn.simulate import _max_output_bytes
+
+        try:
+            # spawned local workers inherit the environment, so every case of the sweep sees the limit
+            os.environ["RAILDYN_MAX_OUTPUT_BYTES"] = repr(_max_output_bytes(max_output))
+        except ValueError as exc:  # UnitError included
+            typer.echo(f"error: --max-output {max_output!r}: {exc}", err=True)
+            raise typer.Exit(2) from None
     report = SweepReport(0)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", InsecureSchedulerWarning)
