@@ -109,7 +109,7 @@ def _raw_bogie():
 
     from raildyn.params import _bundled_dir
 
-    return tomllib.loads((_bundled_dir() / "bogie_coach.toml").read_text())
+    return tomllib.loads((_bundled_dir() / "coach003.toml").read_text())
 
 
 def _assemble_raw(raw, tmp_path):
@@ -172,11 +172,27 @@ def test_error_vehicle_not_held(tmp_path):
 # ------------------------------------------------------------------------------------------- bogie coach
 @pytest.fixture(scope="module")
 def coach():
-    return assemble("bogie_coach")
+    """The seed 003 coach (coach003; the former bundled ``bogie_coach`` is its deprecated alias)."""
+    return assemble("coach003")
+
+
+def test_bogie_coach_is_a_deprecated_alias_of_coach003():
+    """Issue 13, one file per vehicle: the former bundled ``bogie_coach`` was the seed 003 coach of coach003
+    (same bodies, wheelsets, suspension and contact) with the carbody's centre of mass assumed at 1.80 m instead
+    of coach003's 2.162 m; the old name loads coach003, with a DeprecationWarning naming it, from Python, from a
+    scenario file and in ``assemble``."""
+    with pytest.warns(DeprecationWarning, match=r"'bogie_coach' is the same vehicle as 'coach003'.*"
+                                                r"params\.load\('coach003'\)"):
+        old = params.load("bogie_coach")
+    assert old == params.load("coach003") and old.name == "coach003"
+    assert "bogie_coach" not in params.available() and "bogie_coach" in params.ALIASES
+    with pytest.warns(DeprecationWarning, match="same vehicle as 'coach003'"):
+        assert assemble("bogie_coach").bodies == assemble("coach003").bodies
 
 
 def test_bogie_coach_topology_and_static_loads(coach):
     assert coach.bodies == ["carbody", "bogie1", "bogie2", "wheelset1", "wheelset2", "wheelset3", "wheelset4"]
+    assert [c.a.z for c in coach.description.values.connections if c.name.endswith("secondary")] == [0.86] * 4
     v = coach.description.values
     weight = (sum(b.mass for b in v.bodies) + sum(w.mass for w in v.wheelsets)) * G0
     np.testing.assert_allclose(coach.Q0, weight / 8, rtol=1e-9)  # symmetric coach: lever rule by hand
@@ -204,8 +220,9 @@ def test_bogie_coach_curve_balance_speed_wheel_forces_and_chord_offset(coach):
     ybog = 0.5 * (float(y.sel(body="bogie1")) + float(y.sel(body="bogie2")))
     sec = [n for n in ds["element"].values if n.endswith("secondary.y")]
     dsec = float(ds["deflection"].sel(element=sec).mean())
-    hand = a**2 / (2 * R) + ybog + dsec + float(ds["phi_x"].sel(body="carbody")) * (0.86 - 1.80) \
-        - 0.5 * (float(ds["phi_x"].sel(body="bogie1")) + float(ds["phi_x"].sel(body="bogie2"))) * (0.86 - 0.56)
+    z_sec, z_car, z_bog = 0.86, v.bodies[0].cog[2], v.bodies[1].cog[2]  # secondary springs, centres of mass [m]
+    hand = a**2 / (2 * R) + ybog + dsec + float(ds["phi_x"].sel(body="carbody")) * (z_sec - z_car) \
+        - 0.5 * (float(ds["phi_x"].sel(body="bogie1")) + float(ds["phi_x"].sel(body="bogie2"))) * (z_sec - z_bog)
     assert float(y.sel(body="carbody")) == pytest.approx(hand, abs=1e-3)
     assert a**2 / (2 * R) == pytest.approx(75.2e-3, abs=0.1e-3)
 

@@ -22,9 +22,9 @@ from raildyn.track.layout import TrackLayout
 
 
 def coach_with_series_dampers(k_series: str):
-    """The bundled bogie_coach with each secondary spring's longitudinal damping (25 kN s/m per side, seed 003)
+    """The bundled seed 003 coach (coach003) with each secondary spring's longitudinal damping (25 kN s/m per side, seed 003)
     moved into a damper with series stiffness ``k_series`` at the same points."""
-    raw = params.load("bogie_coach").to_dict()
+    raw = params.load("coach003").to_dict()
     extra = []
     for conn in raw["connections"]:
         if conn["name"].endswith(".secondary"):
@@ -34,7 +34,7 @@ def coach_with_series_dampers(k_series: str):
                           "a": conn["a"], "b": conn["b"], "c": cx,
                           "k_series": {"value": k_series, "source": "assumed: test of the series stiffness"}})
     raw["connections"] += extra
-    return assemble(params.loads(tomli_w.dumps(raw), source="bogie_coach with series dampers (test)"))
+    return assemble(params.loads(tomli_w.dumps(raw), source="coach003 with series dampers (test)"))
 
 
 @pytest.fixture(scope="module")
@@ -54,7 +54,7 @@ def test_linear_system_keeps_the_damper_states_and_has_the_jacobians_eigenvalues
 
 
 def test_stiff_series_spring_is_the_viscous_damper_and_soft_moves_the_critical_speed(soft):
-    base = critical_speed(assemble("bogie_coach"), (10.0, 120.0))
+    base = critical_speed(assemble("coach003"), (10.0, 120.0))
     stiff = critical_speed(coach_with_series_dampers("1e9 N/m"), (10.0, 120.0))
     s = critical_speed(soft, (10.0, 120.0))
     assert base.status == stiff.status == s.status == "ok"

@@ -252,7 +252,7 @@ def test_ctrl_c_in_raildyn_run_writes_the_partial_run_and_exits_130(tmp_path):
 
         run_scenario(params.load("bogie_coach_curve").with_values({{"duration": "0.05 s"}}))   # compile first
         t0 = time.perf_counter()
-        assemble("bogie_coach")
+        assemble("coach003")
         print("ready", time.perf_counter() - t0, flush=True)   # what the run takes before its simulation starts
         sys.exit(main(["run", "scenario", "--set", "duration=900 s", "--out", {str(out_dir)!r}]))
     """))

@@ -16,17 +16,15 @@ from raildyn import cases, params
 from raildyn.cases import CaseOptions
 from raildyn.models import BogieVehicleLateral, BogieVehicleVertical, FreightWagonVertical, RigidPlate, TwoAxleVehicle
 
-# vehicle descriptions and scenarios (schemas "vehicle", "scenario": bogie_coach, bogie_coach_curve, and the
-# hbbills311_wagon / _train files the preset emits) have no case to run: tests/test_parameter_use_vehicles.py checks
-# them against the assembled model and the run; the hbbills311 set is checked in tests/test_assembly.py (coach003,
-# a vehicle file too: its values are checked against the 17-DOF model in tests/test_coach003.py; gondola000_wagon,
-# a vehicle file: its derived values are checked in tests/test_gondola000_nonlinear.py, its parameter-use check is
-# still to be written)
+# vehicle descriptions and scenarios (schemas "vehicle", "scenario": coach003, gondola000_wagon, bogie_coach_curve,
+# and the hbbills311_wagon / _train files the preset emits) have no case to run: tests/test_parameter_use_vehicles.py
+# checks them against the assembled model and the run; the hbbills311 set is checked in tests/test_assembly.py
 SETS = [n for n in params.available()
         if not n.startswith(("hbbills311", "bogie_coach", "coach003", "gondola000_wagon"))]
 # a part of a set (lhb_coach's [lateral] block, a bogie_vehicle_lateral set) is checked as a set of its own, under
-# its deprecated alias (params.ALIASES: "lhb_coach_lateral" -> params.load("lhb_coach").part("lateral"))
-SETS += sorted(params.ALIASES)
+# its deprecated alias (params.ALIASES: "lhb_coach_lateral" -> params.load("lhb_coach").part("lateral")); an alias
+# of a whole set ("bogie_coach" -> "coach003") is that set, checked under its own name
+SETS += sorted(n for n, (_, part) in params.ALIASES.items() if part is not None)
 
 
 class _Tracked:

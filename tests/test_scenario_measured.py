@@ -22,7 +22,7 @@ from raildyn.track import measured
 SCENARIO = """
 schema = "scenario"
 description = "bundled coach on tangent track over the bundled synthetic recording"
-vehicle = {{ value = "bogie_coach", source = "user: the bundled vehicle file" }}
+vehicle = {{ value = "coach003", source = "user: the bundled vehicle file" }}
 duration = {{ value = "{duration}", source = "user: a short run" }}
 dt_out = {{ value = "0.01 s", source = "user" }}
 

@@ -391,8 +391,11 @@ def _build(raw: dict, source: str, name: str = "") -> ParameterSet:
                         warnings=unusual)
 
 
-#: bundled names kept as deprecated aliases of a part of another bundled set: name -> (set, part, since)
-ALIASES = {"lhb_coach_lateral": ("lhb_coach", "lateral")}
+#: bundled names kept as deprecated aliases (one file per vehicle, issue 13): name -> (set, part), ``part`` None
+#: when the old name was the same vehicle as ``set`` as a whole, else the name of the part (a sub-table that is a
+#: set of its own schema). ``bogie_coach`` was the seed 003 coach of ``coach003`` with the carbody's centre of
+#: mass assumed at 1.80 m above rail instead of the 2.162 m derived from the 17-DOF model's heights.
+ALIASES = {"lhb_coach_lateral": ("lhb_coach", "lateral"), "bogie_coach": ("coach003", None)}
 
 
 #: Deepest nesting of tables and lists a parameter file may have (the schemas need a handful of levels).
@@ -480,6 +483,11 @@ def load(name_or_path) -> ParameterSet:
         import warnings
 
         owner, key = ALIASES[name]
+        if key is None:
+            warnings.warn(f"the bundled parameter set {name!r} is the same vehicle as {owner!r} (one file per "
+                          f"vehicle, {owner}.toml); params.load({name!r}) returns params.load({owner!r}), use that "
+                          "instead", DeprecationWarning, stacklevel=2)
+            return load(owner)
         warnings.warn(f"the bundled parameter set {name!r} is now the [{key}] block of {owner!r} (one file per "
                       f"vehicle, {owner}.toml); params.load({name!r}) returns params.load({owner!r}).part({key!r}), "
                       "use that instead", DeprecationWarning, stacklevel=2)
