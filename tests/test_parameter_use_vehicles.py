@@ -9,13 +9,15 @@ pitch and yaw), when perturbing it changes the assembled model: its tables, its 
 right-hand side and diagnostics at a displaced state. The slow test perturbs every numeric value.
 """
 
+import re
+
 import numpy as np
 import pytest
 from test_parameter_use import _informational, _perturbed, _read
 
 from raildyn import params
 
-VEHICLES = ["bogie_coach", "hbbills311_wagon", "hbbills311_train"]
+VEHICLES = ["coach003", "gondola000_wagon", "hbbills311_wagon", "hbbills311_train"]
 
 
 def _assemble(p):
@@ -48,11 +50,30 @@ def _same(a, b):
     return all(x.shape == y.shape and np.array_equal(x, y) for x, y in zip(a, b))
 
 
+_TENSOR = re.compile(r"^(bodies\.\d+\.inertia\.tensor)\.(\d)\.(\d)$")
+
+
+def _perturbed_value(p, key, first=1, size=0.1):
+    """``_perturbed`` of test_parameter_use, with an off-diagonal entry of an inertia tensor perturbed together
+    with its mirror entry (the schema accepts symmetric tensors only, so one entry alone cannot change)."""
+    m = _TENSOR.match(key)
+    if m is None or m.group(2) == m.group(3):
+        return _perturbed(p, key, first=first, size=size)
+    v = p.get(key)
+    mirror = f"{m.group(1)}.{m.group(3)}.{m.group(2)}"
+    for new in ((v * (1 + size) if v else 1.0), (v * (1 - size) if v else -1.0))[::first]:
+        try:
+            return p.with_values({key: new, mirror: new}, source="user: symmetric perturbation (test)")
+        except params.ParameterError:
+            continue
+    return None
+
+
 def _changes(p, key, base):
     """True if perturbing ``key`` (+-10 %, else +-1 %) changes the assembled model; None if no perturbation
     gives a valid vehicle."""
     for first, size in ((1, 0.1), (-1, 0.1), (1, 0.01), (-1, 0.01)):
-        q = _perturbed(p, key, first=first, size=size)
+        q = _perturbed_value(p, key, first=first, size=size)
         if q is None:
             return None
         try:
@@ -124,7 +145,7 @@ def test_every_numeric_vehicle_value_changes_the_model(name):
         keys = [k for k in keys if not k.startswith("connections.") or int(k.split(".")[1]) >= 3 * n_own]
     inert, impossible = [], []
     for key in keys:
-        if _perturbed(p, key) is None:
+        if _perturbed_value(p, key) is None:
             continue  # a name or a flag
         r = _changes(p, key, base)
         (impossible if r is None else inert if not r else []).append(key)
@@ -135,7 +156,7 @@ def test_every_numeric_vehicle_value_changes_the_model(name):
 def test_a_body_box_checks_the_connection_points():
     """The box of a body is informational for the equations but not idle: shrinking the carbody's box so
     that a suspension point falls outside is an error naming the connection and the box."""
-    p = params.load("bogie_coach")
+    p = params.load("coach003")
     x0, x1 = p.get("bodies.0.box.x.0"), p.get("bodies.0.box.x.1")
     q = p.with_values({"bodies.0.box.x.0": 0.5 * (x0 + x1) - 0.01, "bodies.0.box.x.1": 0.5 * (x0 + x1) + 0.01})
     with pytest.raises(params.ParameterError, match=r"connections\.\d+\.[ab]: point .* lies outside body "

@@ -82,6 +82,7 @@ __all__ = [
     "freight_block",
     "principal_angle_table",
     "dms",
+    "vertical_parameters",
 ]
 
 #: Spring-set names in the seed's order (1 front right, 2 front left, 3 rear right, 4 rear left).
@@ -586,3 +587,183 @@ class FreightWagonVertical:
 
         r = minimize_scalar(neg, bounds=(lo, hi), method="bounded", options={"xatol": 1e-7 * hi})
         return (float(r.x), float(-r.fun)) if -r.fun >= mag[i] else (float(f[i]), float(mag[i]))
+
+
+# ---------------------------------------------------------------------- the linear set from the vehicle file
+def _vertical_spring_sets(v, source: str):
+    """The vertical spring sets of a vehicle description: connections grouped by their pair of bodies, for
+    each pair that holds a friction wedge (the spring set of a three-piece bogie: bolster on side frame).
+    Returns a list of ``(bodies, stiffness [N/m], (x, y) [m])``: the sum of the vertical stiffnesses of the
+    pair's connections (wedge ``k`` along z, a spring-damper's ``k[2]``) and the mean point of its wedges."""
+    groups: dict = {}
+    for c in v.connections:
+        groups.setdefault(frozenset((c.a.body, c.b.body)), []).append(c)
+    sets = []
+    for pair, conns in groups.items():
+        wedges = [c for c in conns if c.type == "friction_wedge"]
+        if not wedges:
+            continue
+        bad = [c.name for c in wedges if c.axis != "z"]
+        if bad:
+            raise ValueError(f"{source}: connections {bad}: friction wedges along {wedges[0].axis!r}; the linear "
+                             "model of seed 000 has vertical spring sets only (axis = 'z')")
+        k = sum(c.k for c in wedges) + sum(c.k[2] for c in conns if c.type == "spring_damper")
+        xy = np.mean([[0.5 * (c.a.x + c.b.x), 0.5 * (c.a.y + c.b.y)] for c in wedges], axis=0)
+        sets.append((tuple(sorted(pair)), float(k), xy))
+    return sets
+
+
+def vertical_parameters(vehicle="gondola000_wagon", *, body: dict, damping, carbody: str = "carbody",
+                        freight_z0=None):
+    """The ``freight_wagon_vertical`` set (the linear model of seed 000, :class:`FreightWagonVertical`) of a
+    bogie wagon described by a vehicle file (``schema = "vehicle"``), e.g. the bundled ``gondola000_wagon``.
+
+    The vehicle file carries body and freight as one rigid ``carbody`` (mass m, centre of mass c, inertia tensor
+    J about c, vehicle axes) on bogies whose spring sets are friction wedges. What the linear model needs beyond
+    it, and is given here:
+
+    - ``body``: the empty body as a uniform box, the ``[body]`` block of a ``freight_wagon_vertical`` file
+      (``mass``, ``length``, ``width``, ``height``, values with units and sources, e.g.
+      ``params.load("gondola000").raw["body"]``); its centre is taken at the centre of the spring-set pattern in
+      plan (x, y) (the body's axes of symmetry, as the linear model's frame);
+    - ``damping``: the equivalent viscous resistance of the friction damper of one spring set [N s/m] (a value
+      with a unit, or ``{value, source}``): the vehicle's wedges are dry friction, whose equivalent viscous
+      resistance depends on amplitude and frequency (``c_eq = 4 mu F / (pi A omega)`` per set), so it is the
+      linear model's own value (seed 000: 1.7 t s/m).
+
+    Derived (each value's source says how):
+
+    - freight mass ``m_f = m - m_b``; with ``r_b`` the body centre relative to c, the freight's
+      ``r_f = -(m_b / m_f) r_b``, so its offset from the body centre is ``(x0, b0, z0) = -(m / m_f) r_b``.
+      ``r_b`` in plan is ``-c`` (x, y); its height follows from the products of inertia: body box and freight
+      block have no products about their own centres, so ``J_xz = -(m_b m / m_f) r_bx r_bz`` (and ``J_yz`` with
+      ``r_by``; the larger of the two levers is used). ``freight_z0`` [m] gives z0 instead when the centre of
+      mass lies on the body's axes (then the products vanish);
+    - freight block ``length, width, height``: its own tensor ``J_f = J - J_box - m_b S(r_b) - m_f S(r_f)``
+      (``S(d) = |d|^2 I - d d^T``, parallel-axis theorem) is diagonal for a block, ``length^2 = 6 (J_f,yy +
+      J_f,zz - J_f,xx) / m_f`` and so on;
+    - ``suspension.stiffness``: the vertical stiffness of one spring set, the sum over the connections between
+      the set's two bodies (wedge halves and spring nest), equal for the four sets;
+    - ``geometry``: ``bogie_centre_distance`` and ``spring_set_spacing`` from the spring sets' positions (at
+      ``(+-l, +-B/2)`` about the body centre), ``bogie_wheelbase`` from the wheelsets' ``x`` of each bogie.
+
+    The linear model leaves out what the vehicle file has besides: bolsters and side frames (their masses are
+    not on the springs), the centre bowls (rigid), wheelset contact.
+
+    Returns
+    -------
+    ParameterSet
+        Schema ``freight_wagon_vertical``, validated like a file; ``FreightWagonVertical.from_params`` builds
+        the model. ``tests/test_gondola000_derived.py``: derived from ``gondola000_wagon`` it equals the bundled
+        ``gondola000`` set (relative 2e-4).
+
+    Raises
+    ------
+    ValueError
+        Naming the vehicle file and what does not fit the linear model: no such carbody, not four spring sets of
+        equal stiffness at ``(+-l, +-B/2)``, a freight mass <= 0, a carbody tensor that is not that of a box body
+        plus an axis-parallel block, or a centre of mass on the body's axes without ``freight_z0``.
+    """
+    import tomli_w
+
+    from raildyn import params
+
+    p = params.load(vehicle)
+    src, v = p.source, p.values
+    if p.schema != "vehicle":
+        raise ValueError(f"{src}: schema {p.schema!r} is not 'vehicle' (a vehicle description)")
+    names = [b.name for b in v.bodies]
+    if carbody not in names:
+        raise ValueError(f"{src}: no body {carbody!r} (the sprung body and its freight); bodies: {', '.join(names)}")
+    cb = v.bodies[names.index(carbody)]
+    m, c, J = float(cb.mass), np.asarray(cb.cog, float), np.asarray(cb.inertia.matrix(), float)
+
+    # spring sets and geometry
+    sets = _vertical_spring_sets(v, src)
+    if len(sets) != 4:
+        raise ValueError(f"{src}: {len(sets)} spring sets with friction wedges (pairs of bodies: "
+                         f"{[s[0] for s in sets]}); the linear model of seed 000 has four")
+    ks = np.array([s[1] for s in sets])
+    if not np.allclose(ks, ks[0], rtol=1e-9):
+        raise ValueError(f"{src}: spring-set stiffnesses {[f'{k:.6g} N/m' for k in ks]} differ; the linear model "
+                         "has four equal spring sets")
+    xy = np.array([s[2] for s in sets])
+    centre = xy.mean(axis=0)
+    half = np.abs(xy - centre)
+    if not (np.allclose(half[:, 0], half[0, 0], rtol=1e-9) and np.allclose(half[:, 1], half[0, 1], rtol=1e-9)
+            and len({(np.sign(d[0]), np.sign(d[1])) for d in xy - centre}) == 4):
+        raise ValueError(f"{src}: spring sets at (x, y) = {xy.round(4).tolist()} m are not at (+-l, +-B/2) about a "
+                         "centre, as the linear model places them")
+    l, hB = float(half[0, 0]), float(half[0, 1])
+    wx = np.array(sorted(w.x for w in v.wheelsets))
+    front, rear = wx[wx > centre[0]], wx[wx < centre[0]]
+    if len(front) != 2 or len(rear) != 2 or not np.isclose(np.ptp(front), np.ptp(rear), rtol=1e-9):
+        raise ValueError(f"{src}: wheelsets at x = {wx.tolist()} m are not two equal two-axle bogies about "
+                         f"x = {centre[0]:g} m")
+
+    # body and freight: the given body and damping read (units, checks) by the schema, the rest placeholders
+    bp = params.loads(tomli_w.dumps({"schema": "freight_wagon_vertical", "body": body,
+                                     "freight": {"mass": 0.0, "x0": 0.0, "b0": 0.0, "z0": 0.0, "length": 1.0,
+                                                 "width": 1.0, "height": 1.0},
+                                     "suspension": {"stiffness": 1e6, "damping": damping},
+                                     "geometry": {"bogie_centre_distance": 8.0, "spring_set_spacing": 2.0,
+                                                  "bogie_wheelbase": 1.8}}), source="vertical_parameters(body=...)")
+    mb, size = bp.values.body.mass, (bp.values.body.length, bp.values.body.width, bp.values.body.height)
+    mf = m - mb
+    if not mf > 0:
+        raise ValueError(f"{src}: carbody mass {m:g} kg is not more than the empty body's {mb:g} kg: no freight")
+    rb = np.array([centre[0] - c[0], centre[1] - c[1], 0.0])
+    k = mb * m / mf
+    ax = 0 if abs(rb[0]) >= abs(rb[1]) else 1
+    if freight_z0 is not None:
+        rb[2] = mf / m * float(freight_z0)
+        how_z = "given (freight_z0)"
+    elif abs(rb[ax]) > 1e-9:
+        rb[2] = -J[ax, 2] / (k * rb[ax])
+        how_z = f"from the product of inertia J_{'xy'[ax]}z = -(m_b m / m_f) r_b{'xy'[ax]} r_bz"
+    else:
+        raise ValueError(f"{src}: the carbody's centre of mass lies on the body's axes (x, y = {c[0]:g}, {c[1]:g} m): "
+                         "the freight's height cannot be told from the inertia tensor; give freight_z0")
+    rf = -(mb / mf) * rb
+    d = rf - rb  # freight centre relative to the body centre
+    Jf = (J - RigidBody.box(mb, size).inertia - mb * (rb @ rb * np.eye(3) - np.outer(rb, rb))
+          - mf * (rf @ rf * np.eye(3) - np.outer(rf, rf)))
+    off = np.abs(Jf - np.diag(np.diag(Jf))).max()
+    tr = np.trace(Jf)
+    sq = 6.0 / mf * np.array([Jf[1, 1] + Jf[2, 2] - Jf[0, 0], Jf[0, 0] + Jf[2, 2] - Jf[1, 1],
+                              Jf[0, 0] + Jf[1, 1] - Jf[2, 2]])
+    if off > 1e-3 * tr or np.any(sq <= 0):
+        raise ValueError(f"{src}: the carbody's inertia tensor less the empty body's box is not that of an "
+                         f"axis-parallel freight block (products {off:.4g} kg m^2 of trace {tr:.4g}; squared sizes "
+                         f"{sq.round(4).tolist()} m^2): the linear model needs body box plus freight block")
+    dims = np.sqrt(sq)
+
+    how = f"derived: {src} (raildyn.models.wagon000.vertical_parameters)"
+    q = lambda x, unit, why: {"value": f"{float(x)!r} {unit}", "source": f"{how}: {why}"}  # noqa: E731
+    raw = {
+        "schema": "freight_wagon_vertical",
+        "description": f"The linear model of seed 000 derived from the vehicle file {src}: its carbody (body and "
+                       "freight as one rigid body) split by the given empty body, its spring sets and bogies.",
+        "references": [f"{src}: the vehicle file"],
+        "body": body,
+        "freight": {
+            "mass": q(mf, "kg", f"{carbody}.mass minus body.mass"),
+            "x0": q(d[0], "m", f"{carbody}.cog less the body centre, times m / m_f"),
+            "b0": q(d[1], "m", f"{carbody}.cog less the body centre, times m / m_f"),
+            "z0": q(d[2], "m", f"body centre {how_z}, times m / m_f"),
+            "length": q(dims[0], "m", f"{carbody}.inertia less body box and parallel-axis terms, uniform block"),
+            "width": q(dims[1], "m", f"{carbody}.inertia less body box and parallel-axis terms, uniform block"),
+            "height": q(dims[2], "m", f"{carbody}.inertia less body box and parallel-axis terms, uniform block"),
+        },
+        "suspension": {
+            "stiffness": q(ks[0], "N/m", "sum of the vertical stiffnesses between the two bodies of a spring set "
+                                         f"({sets[0][0][0]} - {sets[0][0][1]}: wedge halves and spring nest)"),
+            "damping": damping,
+        },
+        "geometry": {
+            "bogie_centre_distance": q(2 * l, "m", "spring sets at x = +-l about the body centre"),
+            "spring_set_spacing": q(2 * hB, "m", "spring sets at y = +-B/2"),
+            "bogie_wheelbase": q(np.ptp(front), "m", "wheelsets' x in each bogie"),
+        },
+    }
+    return params.loads(tomli_w.dumps(raw), source=f"derived from {src}", name=f"{p.name}_vertical")
