@@ -22,8 +22,8 @@ from raildyn.track.layout import TrackLayout
 
 
 def coach_with_series_dampers(k_series: str):
-    """The bundled seed 003 coach (coach003) with each secondary spring's longitudinal damping (25 kN s/m per side, seed 003)
-    moved into a damper with series stiffness ``k_series`` at the same points."""
+    """The bundled seed 003 coach (coach003) with each secondary spring's longitudinal damping (25 kN s/m per
+    side, seed 003) moved into a damper with series stiffness ``k_series`` at the same points."""
     raw = params.load("coach003").to_dict()
     extra = []
     for conn in raw["connections"]:

@@ -1,5 +1,5 @@
 """Every parameter of the bundled vehicle and scenario files is used (issue 10): the vehicle descriptions
-(schema "vehicle": bogie_coach, hbbills311_wagon, hbbills311_train) by the assembly, the scenario
+(schema "vehicle": coach003, gondola000_wagon, hbbills311_wagon, hbbills311_train) by the assembly, the scenario
 (bogie_coach_curve) by the run it defines. tests/test_parameter_use.py does the same for the model sets, and
 tests/test_assembly.py for the hbbills311 preset set.
 
@@ -18,6 +18,19 @@ from test_parameter_use import _informational, _perturbed, _read
 from raildyn import params
 
 VEHICLES = ["coach003", "gondola000_wagon", "hbbills311_wagon", "hbbills311_train"]
+
+
+#: Values that are checks of the file, not terms of the equations, while their schema field is not yet flagged
+#: ``informational`` (params/schemas/blocks.py belongs to the schema work): key pattern -> reason. Each has a test
+#: below that it does check something.
+CHECK_ONLY = {
+    r"wheelsets\.\d+\.half_length": "half the axle length: the lateral extent in which a wheelset's connection "
+                                      "points must lie (like a body's box); changes no equation",
+}
+
+
+def _check_only(p) -> set:
+    return {k for k in p.provenance if any(re.fullmatch(pat, k) for pat in CHECK_ONLY)}
 
 
 def _assemble(p):
@@ -135,11 +148,13 @@ def test_every_scenario_value_changes_the_run(monkeypatch):
 @pytest.mark.parametrize("name", VEHICLES)
 def test_every_numeric_vehicle_value_changes_the_model(name):
     """Each numeric value (for the train: the couplings between the wagons, whose wagon values are the
-    hbbills311_wagon ones), perturbed by 10 % (or 1 %, or downwards where the schema refuses), changes the
-    assembled model, or is flagged informational in its schema."""
+    hbbills311_wagon ones), perturbed by 10 % (or 1 %, or downwards where the schema refuses; an off-diagonal
+    inertia entry with its mirror), changes the assembled model, or is flagged informational in its schema (or
+    here, CHECK_ONLY, with the reason and a test of what it checks). Measured 2026-12-23 on the shared 2-core
+    machine: coach003 83 s, gondola000_wagon 337 s (wall, at load 6-8)."""
     p = params.load(name)
     base = _fingerprint(_assemble(p))
-    keys = sorted(set(p.provenance) - _informational(p))
+    keys = sorted(set(p.provenance) - _informational(p) - _check_only(p))
     if name == "hbbills311_train":  # the couplings: connections after the three wagons' own
         n_own = len(params.load("hbbills311_wagon").values.connections)
         keys = [k for k in keys if not k.startswith("connections.") or int(k.split(".")[1]) >= 3 * n_own]
@@ -162,3 +177,14 @@ def test_a_body_box_checks_the_connection_points():
     with pytest.raises(params.ParameterError, match=r"connections\.\d+\.[ab]: point .* lies outside body "
                                                     r"'carbody' \(its box x"):
         _assemble(q)
+
+
+def test_a_wheelset_half_length_checks_the_connection_points():
+    """A wheelset's ``half_length`` (gondola000_wagon: 1.2 m, the axle boxes at 1.018 +- 0.09 m) is a check of
+    the file (CHECK_ONLY): shortened so that an axle-box point falls outside, it is an error naming the
+    connection and the wheelset."""
+    p = params.load("gondola000_wagon")
+    assert _check_only(p) == {f"wheelsets.{i}.half_length" for i in range(4)}
+    with pytest.raises(params.ParameterError, match=r"connections\.\d+\.b: point .* lies outside body "
+                                                    r"'wheelset1'"):
+        _assemble(p.with_values({"wheelsets.0.half_length": "1.0 m"}))
