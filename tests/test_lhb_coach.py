@@ -40,14 +40,27 @@ def test_design_figures_consistent():
 
 
 def test_case_quick_runs_and_reports(quick_result):
+    """The simulated vertical Wz (ORE B176 track, no rail joints) against seed 001's measured vertical Wz at the
+    same speed (mean of the test-track runs, appendices 1-5; A1 was not run at 70 mph): below it, since the
+    model leaves out what raised the trials' index (the case's own diagnostic needs 7-12 mm joint dips to match,
+    docs/cases/lhb-coach.md; wheel defects), and by less than one step of the Sperling scale (1.0; measured
+    0.33-0.84)."""
     res = quick_result
     s = res.summary
     assert res.status == "ok"
     assert s["totals_power_mean_mean_abs_error [-]"] < 0.03 < s["totals_eq32_mean_abs_error [-]"]
+    rows = load_wz_tables()
+    compared = 0
     for nm in ("A1", "B1", "A2", "A3", "B4"):
         for mph in (40, 70):
             w = s[f"{nm}.simulated_Wz_vertical_{mph}mph [-]"]
-            assert 1.0 < w < 4.0 and s[f"{nm}.simulated_Wz_vertical_{mph}mph label"]
+            assert s[f"{nm}.simulated_Wz_vertical_{mph}mph label"] == comfort.sperling_label(w)
+            meas = [r["wz_vertical"] for r in rows if r["arrangement"] == nm and r["speed_mph"] == mph
+                    and r["appendix"] in ("1", "2", "3", "4", "5") and np.isfinite(r["wz_vertical"])]
+            if meas:
+                compared += 1
+                assert np.mean(meas) - 1.0 < w < np.mean(meas), (nm, mph, w, meas)
+    assert compared == 9
     # the softest arrangement rides best at 70 mph, as measured (seed 001, 16.7-16.9)
     assert s["A3.simulated_Wz_vertical_70mph [-]"] < s["A1.simulated_Wz_vertical_70mph [-]"]
     assert set(res.datasets) == {"design", "simulated", "measured", "joint_resonance"}
