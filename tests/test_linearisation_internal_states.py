@@ -59,8 +59,8 @@ def test_stiff_series_spring_is_the_viscous_damper_and_soft_moves_the_critical_s
     s = critical_speed(soft, (10.0, 120.0))
     assert base.status == stiff.status == s.status == "ok"
     assert stiff.speed == pytest.approx(base.speed, rel=3e-3)
-    # at 2 MN/m the series spring matters (measured 69.31 -> 70.93 m/s: near the 6 Hz hunting frequency the
-    # damper of 25 kN s/m works as 20 kN s/m in parallel with 0.4 MN/m)
+    # at 2 MN/m the series spring matters (measured on coach003: 66.35 -> 67.82 m/s, +2.2 %; near the 6 Hz
+    # hunting frequency the damper of 25 kN s/m works as 20 kN s/m in parallel with 0.4 MN/m)
     assert abs(s.speed - base.speed) > 0.01 * base.speed
 
 
