@@ -186,8 +186,9 @@ def test_bogie_coach_is_a_deprecated_alias_of_coach003():
         old = params.load("bogie_coach")
     assert old == params.load("coach003") and old.name == "coach003"
     assert "bogie_coach" not in params.available() and "bogie_coach" in params.ALIASES
-    with pytest.warns(DeprecationWarning, match="same vehicle as 'coach003'"):
+    with pytest.warns(DeprecationWarning, match="same vehicle as 'coach003'") as rec:
         assert assemble("bogie_coach").bodies == assemble("coach003").bodies
+    assert rec[0].filename == __file__  # the warning points at the user's call, not into raildyn
 
 
 def test_bogie_coach_topology_and_static_loads(coach):

@@ -470,6 +470,17 @@ def loads(text: str, source: str = "<string>", name: str = "") -> ParameterSet:
     return _build(raw, source, name=name)
 
 
+def _user_stacklevel() -> int:
+    """The ``stacklevel`` of a warning issued in :func:`load` that points at the first caller outside raildyn
+    (``assemble("old_name")`` in a script: the script's line, so that Python's default filters show it)."""
+    import sys
+
+    frame, level = sys._getframe(2), 2  # the caller of load()
+    while frame is not None and frame.f_globals.get("__name__", "").partition(".")[0] == "raildyn":
+        frame, level = frame.f_back, level + 1
+    return level
+
+
 def load(name_or_path) -> ParameterSet:
     """Load a bundled parameter set by name (see :func:`available`) or a TOML file by path."""
     if isinstance(name_or_path, ParameterSet):
@@ -486,11 +497,11 @@ def load(name_or_path) -> ParameterSet:
         if key is None:
             warnings.warn(f"the bundled parameter set {name!r} is the same vehicle as {owner!r} (one file per "
                           f"vehicle, {owner}.toml); params.load({name!r}) returns params.load({owner!r}), use that "
-                          "instead", DeprecationWarning, stacklevel=2)
+                          "instead", DeprecationWarning, stacklevel=_user_stacklevel())
             return load(owner)
         warnings.warn(f"the bundled parameter set {name!r} is now the [{key}] block of {owner!r} (one file per "
                       f"vehicle, {owner}.toml); params.load({name!r}) returns params.load({owner!r}).part({key!r}), "
-                      "use that instead", DeprecationWarning, stacklevel=2)
+                      "use that instead", DeprecationWarning, stacklevel=_user_stacklevel())
         return load(owner).part(key)
     if not res.is_file():
         names = available()
