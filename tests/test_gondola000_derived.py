@@ -78,6 +78,8 @@ def test_the_case_gives_the_same_results_from_the_derived_set(pair):
 def test_what_does_not_fit_the_linear_model_is_a_clear_error(pair):
     g, _ = pair
     body, damping = g.raw["body"], g.raw["suspension"]["damping"]
+    with pytest.raises(TypeError, match=r"body must be the \[body\] table"):
+        vertical_parameters("gondola000_wagon", body=g.values.body, damping=damping)
     with pytest.raises(ValueError, match=r"hbbills311_wagon: 0 spring sets with friction wedges.*four"):
         vertical_parameters("hbbills311_wagon", body=body, damping=damping)
     with pytest.raises(ValueError, match=r"gondola000_wagon: no body 'car'.*bodies: carbody, bolster1"):

@@ -668,6 +668,10 @@ def vertical_parameters(vehicle="gondola000_wagon", *, body: dict, damping, carb
 
     from raildyn import params
 
+    if not isinstance(body, dict):
+        raise TypeError(f"vertical_parameters: body must be the [body] table of a freight_wagon_vertical file (mass, "
+                        f"length, width, height with units and sources, e.g. params.load('gondola000').raw['body']), "
+                        f"got {type(body).__name__}")
     p = params.load(vehicle)
     src, v = p.source, p.values
     if p.schema != "vehicle":
