@@ -22,9 +22,9 @@ from raildyn.track.layout import TrackLayout
 
 
 def coach_with_series_dampers(k_series: str):
-    """The bundled bogie_coach with each secondary spring's longitudinal damping (25 kN s/m per side, seed 003)
-    moved into a damper with series stiffness ``k_series`` at the same points."""
-    raw = params.load("bogie_coach").to_dict()
+    """The bundled seed 003 coach (coach003) with each secondary spring's longitudinal damping (25 kN s/m per
+    side, seed 003) moved into a damper with series stiffness ``k_series`` at the same points."""
+    raw = params.load("coach003").to_dict()
     extra = []
     for conn in raw["connections"]:
         if conn["name"].endswith(".secondary"):
@@ -34,7 +34,7 @@ def coach_with_series_dampers(k_series: str):
                           "a": conn["a"], "b": conn["b"], "c": cx,
                           "k_series": {"value": k_series, "source": "assumed: test of the series stiffness"}})
     raw["connections"] += extra
-    return assemble(params.loads(tomli_w.dumps(raw), source="bogie_coach with series dampers (test)"))
+    return assemble(params.loads(tomli_w.dumps(raw), source="coach003 with series dampers (test)"))
 
 
 @pytest.fixture(scope="module")
@@ -54,13 +54,13 @@ def test_linear_system_keeps_the_damper_states_and_has_the_jacobians_eigenvalues
 
 
 def test_stiff_series_spring_is_the_viscous_damper_and_soft_moves_the_critical_speed(soft):
-    base = critical_speed(assemble("bogie_coach"), (10.0, 120.0))
+    base = critical_speed(assemble("coach003"), (10.0, 120.0))
     stiff = critical_speed(coach_with_series_dampers("1e9 N/m"), (10.0, 120.0))
     s = critical_speed(soft, (10.0, 120.0))
     assert base.status == stiff.status == s.status == "ok"
     assert stiff.speed == pytest.approx(base.speed, rel=3e-3)
-    # at 2 MN/m the series spring matters (measured 69.31 -> 70.93 m/s: near the 6 Hz hunting frequency the
-    # damper of 25 kN s/m works as 20 kN s/m in parallel with 0.4 MN/m)
+    # at 2 MN/m the series spring matters (measured on coach003: 66.35 -> 67.82 m/s, +2.2 %; near the 6 Hz
+    # hunting frequency the damper of 25 kN s/m works as 20 kN s/m in parallel with 0.4 MN/m)
     assert abs(s.speed - base.speed) > 0.01 * base.speed
 
 

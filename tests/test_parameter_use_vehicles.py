@@ -1,5 +1,5 @@
 """Every parameter of the bundled vehicle and scenario files is used (issue 10): the vehicle descriptions
-(schema "vehicle": bogie_coach, hbbills311_wagon, hbbills311_train) by the assembly, the scenario
+(schema "vehicle": coach003, gondola000_wagon, hbbills311_wagon, hbbills311_train) by the assembly, the scenario
 (bogie_coach_curve) by the run it defines. tests/test_parameter_use.py does the same for the model sets, and
 tests/test_assembly.py for the hbbills311 preset set.
 
@@ -9,13 +9,28 @@ pitch and yaw), when perturbing it changes the assembled model: its tables, its 
 right-hand side and diagnostics at a displaced state. The slow test perturbs every numeric value.
 """
 
+import re
+
 import numpy as np
 import pytest
 from test_parameter_use import _informational, _perturbed, _read
 
 from raildyn import params
 
-VEHICLES = ["bogie_coach", "hbbills311_wagon", "hbbills311_train"]
+VEHICLES = ["coach003", "gondola000_wagon", "hbbills311_wagon", "hbbills311_train"]
+
+
+#: Values that are checks of the file, not terms of the equations, while their schema field is not yet flagged
+#: ``informational`` (params/schemas/blocks.py belongs to the schema work): key pattern -> reason. Each has a test
+#: below that it does check something.
+CHECK_ONLY = {
+    r"wheelsets\.\d+\.half_length": "half the axle length: the lateral extent in which a wheelset's connection "
+                                      "points must lie (like a body's box); changes no equation",
+}
+
+
+def _check_only(p) -> set:
+    return {k for k in p.provenance if any(re.fullmatch(pat, k) for pat in CHECK_ONLY)}
 
 
 def _assemble(p):
@@ -48,11 +63,30 @@ def _same(a, b):
     return all(x.shape == y.shape and np.array_equal(x, y) for x, y in zip(a, b))
 
 
+_TENSOR = re.compile(r"^(bodies\.\d+\.inertia\.tensor)\.(\d)\.(\d)$")
+
+
+def _perturbed_value(p, key, first=1, size=0.1):
+    """``_perturbed`` of test_parameter_use, with an off-diagonal entry of an inertia tensor perturbed together
+    with its mirror entry (the schema accepts symmetric tensors only, so one entry alone cannot change)."""
+    m = _TENSOR.match(key)
+    if m is None or m.group(2) == m.group(3):
+        return _perturbed(p, key, first=first, size=size)
+    v = p.get(key)
+    mirror = f"{m.group(1)}.{m.group(3)}.{m.group(2)}"
+    for new in ((v * (1 + size) if v else 1.0), (v * (1 - size) if v else -1.0))[::first]:
+        try:
+            return p.with_values({key: new, mirror: new}, source="user: symmetric perturbation (test)")
+        except params.ParameterError:
+            continue
+    return None
+
+
 def _changes(p, key, base):
     """True if perturbing ``key`` (+-10 %, else +-1 %) changes the assembled model; None if no perturbation
     gives a valid vehicle."""
     for first, size in ((1, 0.1), (-1, 0.1), (1, 0.01), (-1, 0.01)):
-        q = _perturbed(p, key, first=first, size=size)
+        q = _perturbed_value(p, key, first=first, size=size)
         if q is None:
             return None
         try:
@@ -114,17 +148,19 @@ def test_every_scenario_value_changes_the_run(monkeypatch):
 @pytest.mark.parametrize("name", VEHICLES)
 def test_every_numeric_vehicle_value_changes_the_model(name):
     """Each numeric value (for the train: the couplings between the wagons, whose wagon values are the
-    hbbills311_wagon ones), perturbed by 10 % (or 1 %, or downwards where the schema refuses), changes the
-    assembled model, or is flagged informational in its schema."""
+    hbbills311_wagon ones), perturbed by 10 % (or 1 %, or downwards where the schema refuses; an off-diagonal
+    inertia entry with its mirror), changes the assembled model, or is flagged informational in its schema (or
+    here, CHECK_ONLY, with the reason and a test of what it checks). Measured 2026-12-23 on the shared 2-core
+    machine: coach003 83 s, gondola000_wagon 337 s (wall, at load 6-8)."""
     p = params.load(name)
     base = _fingerprint(_assemble(p))
-    keys = sorted(set(p.provenance) - _informational(p))
+    keys = sorted(set(p.provenance) - _informational(p) - _check_only(p))
     if name == "hbbills311_train":  # the couplings: connections after the three wagons' own
         n_own = len(params.load("hbbills311_wagon").values.connections)
         keys = [k for k in keys if not k.startswith("connections.") or int(k.split(".")[1]) >= 3 * n_own]
     inert, impossible = [], []
     for key in keys:
-        if _perturbed(p, key) is None:
+        if _perturbed_value(p, key) is None:
             continue  # a name or a flag
         r = _changes(p, key, base)
         (impossible if r is None else inert if not r else []).append(key)
@@ -135,9 +171,20 @@ def test_every_numeric_vehicle_value_changes_the_model(name):
 def test_a_body_box_checks_the_connection_points():
     """The box of a body is informational for the equations but not idle: shrinking the carbody's box so
     that a suspension point falls outside is an error naming the connection and the box."""
-    p = params.load("bogie_coach")
+    p = params.load("coach003")
     x0, x1 = p.get("bodies.0.box.x.0"), p.get("bodies.0.box.x.1")
     q = p.with_values({"bodies.0.box.x.0": 0.5 * (x0 + x1) - 0.01, "bodies.0.box.x.1": 0.5 * (x0 + x1) + 0.01})
     with pytest.raises(params.ParameterError, match=r"connections\.\d+\.[ab]: point .* lies outside body "
                                                     r"'carbody' \(its box x"):
         _assemble(q)
+
+
+def test_a_wheelset_half_length_checks_the_connection_points():
+    """A wheelset's ``half_length`` (gondola000_wagon: 1.2 m, the axle boxes at 1.018 +- 0.09 m) is a check of
+    the file (CHECK_ONLY): shortened so that an axle-box point falls outside, it is an error naming the
+    connection and the wheelset."""
+    p = params.load("gondola000_wagon")
+    assert _check_only(p) == {f"wheelsets.{i}.half_length" for i in range(4)}
+    with pytest.raises(params.ParameterError, match=r"connections\.\d+\.b: point .* lies outside body "
+                                                    r"'wheelset1'"):
+        _assemble(p.with_values({"wheelsets.0.half_length": "1.0 m"}))
