@@ -14,7 +14,9 @@ Polach's creep law):
    angles, wheel forces, in the steady curve.
 4. Ride over ORE B176 alignment (low level) at 160 and 200 km/h: lateral carbody floor accelerations, Sperling's
    Wz and the Wd-weighted RMS of EN 12299 from the nonlinear run, beside the 17-DOF random response (PSD route)
-   on the same spectrum and wavelength band.
+   on the same spectrum and wavelength band, and beside the same coach linearised from its contact tables with
+   the track inputs of its right-hand side (random response, and time response over the same track), which
+   splits the difference into input kinematics, contact and statistical scatter.
 
 Options: ``quick`` (tests: the smallest grids), default (a few minutes), ``extra["full"] = True`` (all grids).
 """
@@ -178,29 +180,49 @@ def floor_acceleration(ds, x, h_p):
     return np.gradient(v, t)
 
 
-def ride(model, reference, speeds_kmh=(160.0, 200.0), *, duration=20.0, skip=4.0, quality="low", seed=3):
-    """Ride over ORE B176 alignment (``quality`` level, 3-100 m, the layout's synthesis) at each speed: the
+def ride(model, reference, speeds_kmh=(160.0, 200.0), *, duration=100.0, skip=4.0, quality="low", seed=3,
+         scale=1.0):
+    """Ride over ORE B176 alignment (``quality`` level times ``scale`` in amplitude, i.e. its level constant ``A``
+    times ``scale^2``; 3-100 m, the layout's synthesis) at each speed: the
     nonlinear run's lateral floor accelerations (centre, above the bogies), Sperling Wz (lateral) and the
-    Wd-weighted RMS (EN 12299), beside the 17-DOF model's random response to the same spectrum and band."""
+    Wd-weighted RMS (EN 12299), beside
+
+    - the 17-DOF model's random response to the same spectrum and band (``reference``, its ``alignment_creep``
+      as given, and the same model with the other convention: ``rms_17dof_other``);
+    - the random response of the same coach linearised from its contact tables about the running state, with
+      the track inputs of the compiled right-hand side (:func:`raildyn.assembly.track_inputs.with_track_inputs`;
+      ``rms_linear``): what the nonlinear run tends to for small amplitudes and long records;
+    - that linearisation's exact time response over the same realisation and window (``rms_linear_record``):
+      the nonlinear run without its contact nonlinearity, with the same statistical scatter."""
     import xarray as xr
 
     from raildyn import simulate
     from raildyn.analysis import random_response
+    from raildyn.analysis.time import time_response
+    from raildyn.assembly.track_inputs import with_track_inputs
     from raildyn.comfort.iso2631 import weighted_rms
     from raildyn.comfort.sperling import sperling, sperling_from_psd
     from raildyn.comfort.weighting import weighting_response
+    from raildyn.models import BogieVehicleLateral
     from raildyn.track.irregularity import OREB176
     from raildyn.track.layout import TrackLayout
 
     spec = OREB176("alignment", quality)
+    if scale != 1.0:
+        spec = OREB176("alignment", quality, A=spec.meta["A"] * scale**2)
     h_p = reference.values.h_p
+    other = BogieVehicleLateral(reference.params, gravity=reference.gravity,
+                                alignment_creep="relative" if reference.alignment_creep == "printed" else "printed")
     pts = list(FLOOR_X)
+    points = {f"floor.{p}": ("carbody", FLOOR_X[p], -h_p) for p in pts}
     n = len(speeds_kmh)
-    out = {k: np.full((n, len(pts)), np.nan) for k in ("rms_nl", "rms_17", "wz_nl", "wz_17", "wd_nl", "wd_17")}
+    keys = ("rms_nl", "rms_17", "rms_17o", "rms_lin", "rms_rec", "wz_nl", "wz_17", "wd_nl", "wd_17")
+    out = {k: np.full((n, len(pts)), np.nan) for k in keys}
     ymax = np.full((n, 4), np.nan)
     angmax = np.full(n, np.nan)
     status = []
-    psd_f, psd_nl, psd_17 = [], [], []
+    psd_f, psd_nl, psd_17, psd_lin = [], [], [], []
+    lo, hi = model.track_extent()
     for i, vk in enumerate(speeds_kmh):
         V = vk / KMH
         lay = TrackLayout().tangent(V * (duration + 5.0) + 200.0)
@@ -210,14 +232,26 @@ def ride(model, reference, speeds_kmh=(160.0, 200.0), *, duration=20.0, skip=4.0
         status.append(r.status)
         wl = lay.wavelengths
         freqs = np.geomspace(V / max(wl), V / min(wl), 600)
-        sys = reference.linear_system(V)
-        rr = random_response(sys, {"track.alignment": spec}, V, freqs, [f"floor.{p}:acc" for p in pts])
+        acc = [f"floor.{p}:acc" for p in pts]
+        rr = random_response(reference.linear_system(V), {"track.alignment": spec}, V, freqs, acc)
+        rro = random_response(other.linear_system(V), {"track.alignment": spec}, V, freqs, acc)
+        lin = with_track_inputs(model, V, x0="running", points=points)
+        rrl = random_response(lin, {"track.alignment": spec}, V, freqs, acc)
         for k, p in enumerate(pts):
             ps = rr.psd[:, k]
             out["rms_17"][i, k] = rr.rms[f"floor.{p}:acc"]
+            out["rms_17o"][i, k] = rro.rms[f"floor.{p}:acc"]
+            out["rms_lin"][i, k] = rrl.rms[f"floor.{p}:acc"]
             out["wz_17"][i, k] = sperling_from_psd(freqs, ps, "lateral").wz
             out["wd_17"][i, k] = float(np.sqrt(np.trapezoid(ps * np.abs(weighting_response("Wd", freqs)) ** 2,
                                                             freqs)))
+        # the linearisation over the same track as the run (simulate's table: ds 0.25 m from s_min)
+        tab = lay.tabulate(ds=0.25, s_min=min(lo, 0.0) - 50.0,
+                           s_max=max(V * duration + max(hi, 0.0) + 200.0, lay.length + 50.0))
+        tl = np.arange(0.0, duration + 1e-9, 0.005)
+        u = np.column_stack([np.interp(V * tl + x, tab.s, tab.alignment) for x in model.wheelset_positions().values()])
+        yl = time_response(lin, u, tl, outputs=acc).y[tl >= skip]
+        out["rms_rec"][i] = np.sqrt(np.mean((yl - yl.mean(axis=0)) ** 2, axis=0))
         if r.status != "ok":
             continue
         ds = r.dataset
@@ -235,22 +269,30 @@ def ride(model, reference, speeds_kmh=(160.0, 200.0), *, duration=20.0, skip=4.0
                 psd_f.append(res.freqs)
                 psd_nl.append(res.psd)
                 psd_17.append(np.interp(res.freqs, freqs, rr.psd[:, k], left=np.nan, right=np.nan))
+                psd_lin.append(np.interp(res.freqs, freqs, rrl.psd[:, k], left=np.nan, right=np.nan))
         ymax[i] = np.abs(ds["y"].sel(body=list(WHEELSETS)).values[keep]).max(axis=0)
         angmax[i] = float(np.abs(ds["contact_angle"].values[keep]).max())
+    unit = {"units": "m/s^2"}
     ds = xr.Dataset(
-        {"rms_nonlinear": (("speed", "point"), out["rms_nl"], {"units": "m/s^2"}),
-         "rms_17dof": (("speed", "point"), out["rms_17"], {"units": "m/s^2"}),
+        {"rms_nonlinear": (("speed", "point"), out["rms_nl"], unit),
+         "rms_17dof": (("speed", "point"), out["rms_17"],
+                       {**unit, "alignment_creep": reference.alignment_creep}),
+         "rms_17dof_other": (("speed", "point"), out["rms_17o"], {**unit, "alignment_creep": other.alignment_creep}),
+         "rms_linear": (("speed", "point"), out["rms_lin"],
+                        {**unit, "long_name": "random response of the coach linearised from its contact tables"}),
+         "rms_linear_record": (("speed", "point"), out["rms_rec"],
+                               {**unit, "long_name": "that linearisation over the same track and window"}),
          "wz_nonlinear": (("speed", "point"), out["wz_nl"]), "wz_17dof": (("speed", "point"), out["wz_17"]),
-         "wd_rms_nonlinear": (("speed", "point"), out["wd_nl"], {"units": "m/s^2"}),
-         "wd_rms_17dof": (("speed", "point"), out["wd_17"], {"units": "m/s^2"}),
+         "wd_rms_nonlinear": (("speed", "point"), out["wd_nl"], unit),
+         "wd_rms_17dof": (("speed", "point"), out["wd_17"], unit),
          "wheelset_y_max": (("speed", "wheelset"), ymax, {"units": "m"}),
          "contact_angle_max": ("speed", angmax, {"units": "rad"}),
          "status": ("speed", np.array(status, dtype=str))},
         coords={"speed": ("speed", np.asarray(speeds_kmh, float), {"units": "km/h"}), "point": pts,
                 "wheelset": list(WHEELSETS)},
         attrs={"spectrum": spec.name, "wavelengths_m": str(tuple(TrackLayout().wavelengths)), "duration_s": duration,
-               "skip_s": skip, "seed": seed, "floor_depth_m": h_p})
-    spectra = (psd_f, psd_nl, psd_17)
+               "skip_s": skip, "seed": seed, "floor_depth_m": h_p, "amplitude_scale": scale})
+    spectra = (psd_f, psd_nl, psd_17, psd_lin)
     return ds, spectra
 
 
@@ -298,10 +340,11 @@ def plot_ride(ds, spectra):
     import matplotlib.pyplot as plt
 
     fig, axs = plt.subplots(1, 2, figsize=(12, 4.2))
-    f, pn, p17 = spectra
+    f, pn, p17, plin = spectra
     for k, vk in enumerate(ds["speed"].values[:len(f)]):
         axs[0].semilogy(f[k], pn[k], lw=0.8, label=f"nonlinear, {vk:g} km/h")
         axs[0].semilogy(f[k], p17[k], "--", lw=1.2, label=f"17-DOF PSD, {vk:g} km/h")
+        axs[0].semilogy(f[k], plin[k], ":", lw=1.2, label=f"linearised from the tables, {vk:g} km/h")
     axs[0].set_xlim(0, 10)
     axs[0].set_ylim(1e-8, 1e-1)
     axs[0].set_xlabel("frequency [Hz]")
@@ -383,14 +426,25 @@ def run(p, options) -> CaseResult:
     if quick:
         rds, spectra = ride(model, reference, (160.0,), duration=6.0, skip=2.0)
     else:
-        rds, spectra = ride(model, reference, (160.0, 200.0), duration=40.0 if full else 20.0)
+        rds, spectra = ride(model, reference, (160.0, 200.0), duration=300.0 if full else 100.0)
     res.datasets["ride"] = rds
     for k, vk in enumerate(rds["speed"].values):
         for pt in rds["point"].values:
-            for var, lab in (("rms", "a_y RMS [m/s^2]"), ("wz", "Wz lateral [-]"), ("wd_rms", "Wd RMS [m/s^2]")):
+            for var, lab in (("wz", "Wz lateral [-]"), ("wd_rms", "Wd RMS [m/s^2]")):
                 nl = float(rds[f"{var}_nonlinear"].sel(point=pt)[k])
                 li = float(rds[f"{var}_17dof"].sel(point=pt)[k])
                 s[f"ride {vk:g} km/h, {pt}: {lab}, nonlinear / 17-DOF"] = [nl, li]
+            c = {v: float(rds[v].sel(point=pt)[k]) for v in ("rms_nonlinear", "rms_17dof", "rms_17dof_other",
+                                                              "rms_linear", "rms_linear_record")}
+            s[f"ride {vk:g} km/h, {pt}: a_y RMS [m/s^2], nonlinear / 17-DOF"] = [c["rms_nonlinear"], c["rms_17dof"]]
+            s[f"ride {vk:g} km/h, {pt}: a_y RMS [m/s^2], 17-DOF {rds['rms_17dof_other'].attrs['alignment_creep']} "
+              "alignment creep / linearised from the tables (random) / linearised, same track and window"] = [
+                c["rms_17dof_other"], c["rms_linear"], c["rms_linear_record"]]
+            s[f"ride {vk:g} km/h, {pt}: a_y RMS ratio nonlinear / linearised same track (contact nonlinearity)"] = \
+                c["rms_nonlinear"] / c["rms_linear_record"]
+            s[f"ride {vk:g} km/h, {pt}: a_y RMS ratio linearised same track / random (scatter of the record)"] = \
+                c["rms_linear_record"] / c["rms_linear"]
+            s[f"ride {vk:g} km/h, {pt}: a_y RMS ratio linearised (tables) / 17-DOF"] = c["rms_linear"] / c["rms_17dof"]
         s[f"ride {vk:g} km/h: max |wheelset y| [mm]"] = float(np.nanmax(rds["wheelset_y_max"][k])) * 1e3
     bad = [str(x) for x in list(co.to_xarray()["status"].values) + list(cu["status"].values.ravel())
            + list(rds["status"].values) if str(x) not in ("ok", "not run")]
@@ -413,9 +467,10 @@ def run(p, options) -> CaseResult:
             "with a large attack angle and lateral force; the outer wheel load Q grows with the deficiency.")
         res.figures["ride"] = plot_ride(rds, spectra)
         res.captions["ride"] = (
-            "Lateral floor acceleration at the carbody centre: periodogram of the nonlinear run (thin) and the "
-            "17-DOF model's PSD on the same ORE B176 alignment spectrum and band (dashed); right: Sperling Wz at "
-            "the three floor points of seed 003.")
+            "Lateral floor acceleration at the carbody centre: periodogram of the nonlinear run (thin), the "
+            "17-DOF model's PSD on the same ORE B176 alignment spectrum and band (dashed) and the PSD of the coach "
+            "linearised from its contact tables with the track inputs of the nonlinear right-hand side (dotted); "
+            "right: Sperling Wz at the three floor points of seed 003.")
     return res
 
 
