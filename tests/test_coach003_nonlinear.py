@@ -134,9 +134,10 @@ def long_ride(coach):
 def test_nonlinear_ride_matches_its_linearisation(long_ride):
     # second method: the coach linearised from its contact tables about the running state, with the track inputs
     # of the same right-hand side (track_inputs), over the same 296 s of track (exact modal time response) and as
-    # a random response. Contact on the treads (wheelsets below 4.6 mm, flange at about 6 mm).
+    # a random response. Contact on the treads: contact angles below 0.3 rad (S1002 / UIC60 tread about 0.06 rad,
+    # flange about 1.2 rad).
     ds = long_ride
-    assert float(ds["wheelset_y_max"].max()) < 5.5e-3
+    assert float(ds["contact_angle_max"].max()) < 0.3
     rec = ds["rms_nonlinear"] / ds["rms_linear_record"]
     # 3 % (observed 0.982-1.008) except the carbody centre at 200 km/h (below)
     ok = rec.values.copy()
@@ -150,13 +151,14 @@ def test_nonlinear_ride_matches_its_linearisation(long_ride):
 
 
 @pytest.mark.slow
-def test_centre_at_200kmh_is_linear_at_a_fifth_of_the_amplitude(coach):
-    # the -11 % of the centre at 200 km/h is amplitude-dependent contact: at 0.2 x the ORE B176 amplitude
-    # (wheelsets below 1 mm) the nonlinear run is its linearisation over the same track within 2 % (observed 1.005)
+def test_centre_at_200kmh_is_linear_at_a_twentieth_of_the_amplitude(coach):
+    # the -11 % of the centre at 200 km/h is amplitude-dependent contact: at 0.05 x the ORE B176 amplitude
+    # (wheelsets below 0.3 mm) the nonlinear run is its linearisation over the same track within 2 % (observed
+    # 1.001 / 0.999 / 0.999)
     from raildyn.cases.coach003_nonlinear import ride
 
-    ds, _ = ride(coach, BogieVehicleLateral("dumitriu2015"), (200.0,), duration=60.0, scale=0.2)
-    assert float(ds["wheelset_y_max"].max()) < 1.2e-3
+    ds, _ = ride(coach, BogieVehicleLateral("dumitriu2015"), (200.0,), duration=60.0, scale=0.05)
+    assert float(ds["wheelset_y_max"].max()) < 0.3e-3
     np.testing.assert_allclose((ds["rms_nonlinear"] / ds["rms_linear_record"]).values, 1.0, atol=0.02)
 
 
