@@ -134,7 +134,7 @@ def equivalent_alignment_inputs(model, contact, speed: float, alignment_creep: s
     return Ku, Cu
 
 
-def lateral_point_output(system, body: str, x: float, z: float, unit_note: str = ""):
+def lateral_point_output(system, body: str, x: float, z: float):
     """The :class:`~raildyn.system.Output` of the lateral displacement [m] of the point ``x`` [m] ahead of and
     ``z`` [m] above the centre of mass of ``body`` (small rotations): ``y + x psi - z phi_x``."""
     from raildyn.system import Output
@@ -147,7 +147,7 @@ def lateral_point_output(system, body: str, x: float, z: float, unit_note: str =
             raise KeyError(f"lateral_point_output: the system has no DOF {name!r}")
         dq[system.dofs.index(name)] = k
     return Output(dq, np.zeros(n), np.zeros(m), np.zeros(m), "m",
-                  f"lateral displacement of {body} at x = {x:g} m, z = {z:g} m{unit_note}")
+                  f"lateral displacement of {body} at x = {x:g} m, z = {z:g} m")
 
 
 def with_track_inputs(model, speed: float, *, contact="tables", kinds=("alignment",), x0=None,
@@ -158,12 +158,15 @@ def with_track_inputs(model, speed: float, *, contact="tables", kinds=("alignmen
     weight 1, delayed by its position): from :func:`track_inputs` for ``contact="tables"``, from
     :func:`equivalent_alignment_inputs` (``alignment`` only, with ``alignment_creep``) for an
     EquivalentContact. ``points``: optional ``{output name: (body, x, z)}`` lateral point outputs
-    (:func:`lateral_point_output`)."""
+    (:func:`lateral_point_output`); they replace the system's own outputs. ``x0 = "running"`` is simulated
+    once for the system and its inputs."""
     tab = isinstance(contact, str) and contact == "tables"
     for k in kinds:
         _check_kind(k)
         if not tab and k != "alignment":
             raise ValueError(f"with_track_inputs: the equivalent contact has an alignment input only, got {k!r}")
+    if isinstance(x0, str):
+        x0 = model._linearisation_point(speed, x0)
     if system is None:
         system = model.linear_system(speed, x0=x0, contact=contact)
     Ku, Cu, names, pos = [], [], [], []
