@@ -375,8 +375,11 @@ def test_bad_plate_file_reports_every_problem(tmp_path):
 
 
 @pytest.mark.parametrize("change, message", [
-    (lambda r: r["body"].update(Jx="3 kg*m**2"), "give either size (a uniform box) or Jx and Jy, not both"),
-    (lambda r: r["body"].pop("size"), "give the moments of inertia Jx and Jy, or size"),
+    (lambda r: r["body"].update(roll_inertia="3 kg*m**2"),
+     "give either size (a uniform box) or roll_inertia and pitch_inertia (Jx, Jy), not both"),
+    (lambda r: r["body"].update(Jx="3 kg*m**2"),  # the deprecated key, same rule
+     "give either size (a uniform box) or roll_inertia and pitch_inertia (Jx, Jy), not both"),
+    (lambda r: r["body"].pop("size"), "give the moments of inertia roll_inertia and pitch_inertia (Jx, Jy), or size"),
     (lambda r: r["supports"][1].update(name="A"), "support names must be unique, repeated: A"),
     (lambda r: r.update(supports=r["supports"][:2]), "List should have at least 3 items"),
     (lambda r: r["body"]["added_masses"][0].update(size=["1 m"]), "size needs 3 edges"),

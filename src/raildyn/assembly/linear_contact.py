@@ -125,27 +125,14 @@ class EquivalentContact:
 def jacobian_without_contact(model, speed: float, x0=None, eps: float = 1e-7):
     """Central-difference Jacobian of the compiled right-hand side on tangent track at ``speed`` [m/s] about
     ``x0`` (default the static equilibrium) with the wheel-rail contact switched off (no wheelset rows), without
-    the distance state: suspension, inertia, gravity and gyroscopic terms only."""
-    from raildyn.assembly import rhs as R
+    the distance state: suspension, inertia, gravity and gyroscopic terms only (the difference loop is
+    :func:`raildyn.assembly.model.rhs_jacobian`, shared with :meth:`AssembledVehicle.jacobian`)."""
+    from raildyn.assembly.model import rhs_jacobian
 
-    tab = model._tangent_table()
-    args = list(model.rhs_args(tab, [0.0], [float(speed)]))
+    args = list(model.rhs_args(model._tangent_table(), [0.0], [float(speed)]))
     args[9] = np.zeros((0, model.WI.shape[1]), dtype=model.WI.dtype)  # WI: no wheelset contact
-    args = tuple(args)
     x0 = model.initial_state() if x0 is None else np.asarray(x0, float)
-    n = len(x0)
-    d = np.zeros(model.diag_size)
-    J = np.zeros((n, n))
-    for k in range(n - 1):
-        h = eps * max(1.0, abs(x0[k]))
-        xp, xm = x0.copy(), x0.copy()
-        xp[k] += h
-        xm[k] -= h
-        fp, fm = np.zeros(n), np.zeros(n)
-        R.rhs(0.0, xp, args, fp, d)
-        R.rhs(0.0, xm, args, fm, d)
-        J[:, k] = (fp - fm) / (2 * h)
-    return J[:n - 1, :n - 1]
+    return rhs_jacobian(tuple(args), x0, model.diag_size, eps)
 
 
 def equivalent_contact_matrices(model, contact: EquivalentContact, speed: float):

@@ -773,24 +773,11 @@ class AssembledVehicle:
         """Central-difference Jacobian of the right-hand side on tangent track at ``speed`` [m/s] about ``x0``
         (default the static equilibrium; ``"running"``: :meth:`running_state`), without the distance state:
         ``(J, names)``. ``friction``: how friction is linearised (:meth:`linear_system`)."""
-        tab = self._tangent_table()
-        args = self.rhs_args(tab, [0.0], [float(speed)])
+        args = self.rhs_args(self._tangent_table(), [0.0], [float(speed)])
         if friction != "stuck":
             args = args[:8] + (self._friction_parameters(friction),) + args[9:]
         x0 = self._linearisation_point(speed, x0)
-        n = len(x0)
-        d = np.zeros(self.diag_size)
-        J = np.zeros((n, n))
-        for k in range(n - 1):
-            h = eps * max(1.0, abs(x0[k]))
-            xp, xm = x0.copy(), x0.copy()
-            xp[k] += h
-            xm[k] -= h
-            fp, fm = np.zeros(n), np.zeros(n)
-            R.rhs(0.0, xp, args, fp, d)
-            R.rhs(0.0, xm, args, fm, d)
-            J[:, k] = (fp - fm) / (2 * h)
-        return J[:n - 1, :n - 1], self.state_names[:n - 1]
+        return rhs_jacobian(args, x0, self.diag_size, eps), self.state_names[:len(x0) - 1]
 
     def running_state(self, speed: float, duration: float = 4.0) -> np.ndarray:
         """The state after ``duration`` [s] of centred running on tangent track at ``speed`` [m/s] from the
@@ -900,6 +887,30 @@ class AssembledVehicle:
             return equivalent_linear_system(self, speed, contact, x0=x0, eps=eps)
         J, _ = self.jacobian(speed, x0, eps, friction=friction)
         return _linear_system_from_jacobian(self, J, speed)
+
+
+def rhs_jacobian(args, x0, diag_size: int, eps: float = 1e-7) -> np.ndarray:
+    """Central-difference Jacobian of the compiled right-hand side :func:`raildyn.assembly.rhs.rhs` with the
+    arguments ``args`` (:meth:`AssembledVehicle.rhs_args`) about the state ``x0`` at t = 0, without the last
+    state (the distance along the track, on which nothing depends on tangent track): ``J[i, k] = (f_i(x0 + h e_k)
+    - f_i(x0 - h e_k)) / (2 h)`` with ``h = eps max(1, |x0_k|)``, shape ``(n - 1, n - 1)``. Used by
+    :meth:`AssembledVehicle.jacobian` and :func:`raildyn.assembly.linear_contact.jacobian_without_contact`."""
+    x0 = np.asarray(x0, float)
+    n = len(x0)
+    d = np.zeros(diag_size)
+    J = np.zeros((n, n))
+    fp, fm = np.zeros(n), np.zeros(n)
+    for k in range(n - 1):
+        h = eps * max(1.0, abs(x0[k]))
+        xp, xm = x0.copy(), x0.copy()
+        xp[k] += h
+        xm[k] -= h
+        fp[:] = 0.0
+        fm[:] = 0.0
+        R.rhs(0.0, xp, args, fp, d)
+        R.rhs(0.0, xm, args, fm, d)
+        J[:, k] = (fp - fm) / (2 * h)
+    return J[:n - 1, :n - 1]
 
 
 def _linear_system_from_jacobian(model, J, speed):

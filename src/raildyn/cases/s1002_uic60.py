@@ -77,7 +77,7 @@ def run(p, options) -> CaseResult:
     summary, datasets, figures, tables, geos = {}, {}, {}, {}, {}
     for inc in v.inclinations:
         lab = _label(inc)
-        geo = WheelRailGeometry(v.wheel, v.rail, gauge=v.gauge, gauge_height=v.gauge_height,
+        geo = WheelRailGeometry(v.wheel_profile, v.rail_profile, gauge=v.gauge, gauge_height=v.gauge_height,
                                 flange_back=v.flange_back, nominal_radius=v.nominal_radius, inclination=inc,
                                 wheel_origin=v.wheel_origin, file_inclination=v.file_inclination)
         ds = geo.table(y)
@@ -119,12 +119,12 @@ def run(p, options) -> CaseResult:
         y=int(np.argmin(np.abs(y))))
     normal = v.wheel_load / np.cos(float(tables[first].angle.sel(side="left", point=0).isel(
         y=int(np.argmin(np.abs(y))))))
-    creep = _creep_curves(float(h0.a), float(h0.b), normal, v.mu, v.young, v.poisson, 41 if options.quick else 201)
+    creep = _creep_curves(float(h0.a), float(h0.b), normal, v.friction, v.young, v.poisson, 41 if options.quick else 201)
     datasets["creep_curves"] = creep
     k1 = int(np.argmin(np.abs(creep.creepage.values - 2e-3)))
     summary["Fx_fastsim_at_0.2% [kN]"] = float(-1e-3 * creep.Fx_fastsim[k1])
     summary["Fx_polach_at_0.2% [kN]"] = float(-1e-3 * creep.Fx_polach[k1])
-    summary["mu_N [kN]"] = float(1e-3 * v.mu * normal)
+    summary["mu_N [kN]"] = float(1e-3 * v.friction * normal)
     if options.figures:
         figures.update(_plots(tables, geos, datasets, amps, v))
     return CaseResult(name="s1002-uic60", summary=summary, datasets=datasets, figures=figures)

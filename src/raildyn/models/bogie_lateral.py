@@ -345,9 +345,9 @@ class BogieVehicleLateral:
                 source = "ellipse + Kalker"
             else:
                 a, b = hertz_semi_axes(Q, ct.rolling_radius, ct.wheel_profile_radius, ct.rail_profile_radius,
-                                       young=ct.young_modulus, poisson=ct.poisson)
+                                       young=ct.young, poisson=ct.poisson)
                 source = "Hertz + Kalker"
-            chi = kalker_creep_coefficients(a, b, Q, ct.rolling_radius, young=ct.young_modulus,
+            chi = kalker_creep_coefficients(a, b, Q, ct.rolling_radius, young=ct.young,
                                             poisson=ct.poisson)
             self.semi_axes = (a, b)
         vals = _Values(

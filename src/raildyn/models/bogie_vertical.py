@@ -130,11 +130,11 @@ class BogieVehicleVertical:
             raise ValueError(f"{getattr(pset, 'source', 'parameter set')}: unsprung=True needs the blocks "
                              "'wheelset' and 'contact'")
         if v.wheelset is not None and unsprung is not False:
-            kw = dict(wheelset=(v.wheelset.mass, v.wheelset.Jx), contact_spacing=v.contact_spacing,
+            kw = dict(wheelset=(v.wheelset.mass, v.wheelset.roll_inertia), contact_spacing=v.contact_spacing,
                       hertz_coefficient=v.contact.hertz_coefficient or float(_hertz_G(v.contact.wheel_radius)),
                       contact_stiffness=v.contact.stiffness, contact_damping=v.contact.c)
-        return cls(body_from_params(v.carbody, "carbody"), bogie_mass=v.bogie.mass, bogie_Jx=v.bogie.Jx,
-                   bogie_Jy=v.bogie.Jy, bogie_distance=v.bogie_distance, primary=springs(v.primary),
+        return cls(body_from_params(v.carbody, "carbody"), bogie_mass=v.bogie.mass, bogie_Jx=v.bogie.roll_inertia,
+                   bogie_Jy=v.bogie.pitch_inertia, bogie_distance=v.bogie_distance, primary=springs(v.primary),
                    secondary=springs(v.secondary), **kw)
 
     def assembly(self, contact_k: dict) -> VerticalAssembly:

@@ -100,7 +100,7 @@ class TwoAxleVehicle:
         v = getattr(pset, "values", pset)
         G = v.contact.hertz_coefficient or float(_hertz_G(v.contact.wheel_radius))
         return cls(body_from_params(v.carbody, "carbody"), wheelset_mass=v.wheelset.mass,
-                   wheelset_Jx=v.wheelset.Jx, wheelbase=v.wheelbase, spring_spacing=v.spring_spacing,
+                   wheelset_Jx=v.wheelset.roll_inertia, wheelbase=v.wheelbase, spring_spacing=v.spring_spacing,
                    suspension={c.name: (c.k, c.c) for c in v.suspension}, contact_spacing=v.contact_spacing,
                    contact_stiffness=v.contact.stiffness, hertz_coefficient=G, contact_damping=v.contact.c)
 

@@ -13,23 +13,29 @@ from __future__ import annotations
 from pydantic import model_validator
 
 from raildyn.params.schema import Quantity, Schema, register_schema
-from raildyn.params.schemas.blocks import ContactBlock, LeafSpringLaw
+from raildyn.params.schemas.blocks import (
+    AxleGuardLaw,
+    BuffersLaw,
+    ContactBlock,
+    DrawGearLaw,
+    LeafSpringLaw,
+    RigidBody,
+    WheelsetInertia,
+)
 
 
-class Carbody(Schema):
-    mass: Quantity("kg", gt=0, doc="carbody mass")
-    roll_inertia: Quantity("kg*m**2", gt=0, doc="carbody roll moment of inertia about its centre of mass")
-    pitch_inertia: Quantity("kg*m**2", gt=0, doc="carbody pitch moment of inertia")
-    yaw_inertia: Quantity("kg*m**2", gt=0, doc="carbody yaw moment of inertia")
+class Carbody(RigidBody.variant("_Carbody", required=("roll_inertia", "pitch_inertia", "yaw_inertia"))):
+    """The carbody (:class:`~raildyn.params.schemas.blocks.RigidBody`), its centre of mass ``cog_height`` above
+    the top of rail."""
+
     cog_height: Quantity("m", gt=0, doc="height of the carbody centre of mass above the top of rail")
     half_length: Quantity("m", gt=0, doc="half the length over buffers (buffer heads at +/- this from the centre)")
 
 
-class Wheelset(Schema):
-    mass: Quantity("kg", gt=0, doc="wheelset mass")
-    roll_inertia: Quantity("kg*m**2", gt=0, doc="wheelset roll moment of inertia")
-    spin_inertia: Quantity("kg*m**2", gt=0, doc="wheelset moment of inertia about the axle (the paper's pitch)")
-    yaw_inertia: Quantity("kg*m**2", gt=0, doc="wheelset yaw moment of inertia")
+class Wheelset(WheelsetInertia.variant("_Wheelset", required=("roll_inertia", "yaw_inertia", "spin_inertia"))):
+    """A wheelset (:class:`~raildyn.params.schemas.blocks.WheelsetInertia`; spin inertia = the paper's pitch),
+    its axle at ``nominal_radius`` above the top of rail."""
+
     nominal_radius: Quantity("m", gt=0.2, lt=0.8, doc="nominal rolling radius")
 
 
@@ -61,10 +67,9 @@ class UICLinkP(Schema):
         return self
 
 
-class AxleGuardP(Schema):
-    k: Quantity("N/m", gt=0, doc="stiffness of the axle guard beyond its clearance")
-    clearance_lateral: Quantity("m", ge=0, doc="lateral clearance of the axle box in the guard")
-    clearance_longitudinal: Quantity("m", ge=0, doc="longitudinal clearance of the axle box in the guard")
+class AxleGuardP(AxleGuardLaw):
+    """Axle guard of the axle boxes (:class:`~raildyn.params.schemas.blocks.AxleGuardLaw`), acting at
+    ``suspension.link_height`` above the top of rail."""
 
 
 class ContactP(ContactBlock):
@@ -92,33 +97,18 @@ class StudyP(Schema):
     settle: Quantity("s", gt=2, doc="time simulated in the full curve; A_y over its last 4 s") = 20.0
 
 
-class BuffersP(Schema):
-    k: list[Quantity("1", doc="polynomial coefficients k0 [N/m] .. k4 [N/m^5] (eq. 11, Table 3), SI")]
-    r0: Quantity("N*s/m", gt=0, doc="regularising linear damping (Table 3 gives none)")
-    r1: Quantity("N*s/m**2", ge=0, doc="damping coefficient r1 (eq. 11, Table 3)")
-    head_radius: Quantity("m", gt=0, doc="buffer head radius R1 (sec. 3.1)")
-    friction: Quantity("1", ge=0, doc="friction coefficient across the buffer heads (smoothed Coulomb)")
-    half_spacing: Quantity("m", gt=0, doc="half the lateral distance between the buffers")
+class BuffersP(BuffersLaw):
+    """Buffers between wagons (:class:`~raildyn.params.schemas.blocks.BuffersLaw`), their axes ``height`` above
+    the top of rail."""
+
     height: Quantity("m", gt=0, doc="height of the buffer axes above the top of rail")
 
-    @model_validator(mode="after")
-    def _five(self):
-        if len(self.k) != 5:
-            raise ValueError(f"buffers.k needs the 5 coefficients k0..k4 of eq. (11), got {len(self.k)}")
-        return self
 
+class DrawGearP(DrawGearLaw):
+    """Draw gear (:class:`~raildyn.params.schemas.blocks.DrawGearLaw`, coefficients as printed in Table 3) and the
+    factor applied to them."""
 
-class DrawGearP(Schema):
-    k: list[Quantity("1", doc="polynomial coefficients k0 .. k4 of eq. (15) as printed in Table 3")]
-    r0: Quantity("N*s/m", ge=0, doc="damping r0 of eq. (15) as printed")
-    r1: Quantity("N*s/m**2", ge=0, doc="damping r1 of eq. (15) as printed")
     scale: Quantity("1", gt=0, doc="factor applied to the printed coefficients (see the reference note)")
-
-    @model_validator(mode="after")
-    def _five(self):
-        if len(self.k) != 5:
-            raise ValueError(f"draw_gear.k needs the 5 coefficients k0..k4 of eq. (15), got {len(self.k)}")
-        return self
 
 
 class NumericsP(Schema):

@@ -23,7 +23,7 @@ three ways:
 3. from neither: the Hertz ellipse of the wheel load on the profile radii (longitudinal curvature 1/r_o,
    lateral 1/rho_r - 1/rho_w), then Kalker (eq. 10).
 
-``young_modulus`` and ``poisson`` give the material (shear modulus G = E / (2 (1 + nu))).
+``young`` (formerly ``young_modulus``, still accepted with a DeprecationWarning) and ``poisson`` give the material (shear modulus G = E / (2 (1 + nu))).
 
 Dampers may instead be given through the damping ratios of eqs. (30)-(31) (``[damping_ratios]``); a ratio
 that is given overrides the damper it defines (``zeta_xc`` -> ``secondary.cx``, ``zeta_yc`` ->
@@ -35,14 +35,18 @@ from __future__ import annotations
 from pydantic import Field, model_validator
 
 from raildyn.params.schema import Quantity, Schema, register_schema
+from raildyn.params.schemas.blocks import ContactMaterial, LinearStage, RigidBody, WheelsetInertia
 
 __all__ = ["BogieVehicleLateralParams"]
 
 
-class Carbody(Schema):
-    mass: Quantity("kg", gt=0, doc="carbody mass m_c")
-    roll_inertia: Quantity("kg*m**2", gt=0, doc="carbody moment of inertia about the longitudinal axis J_xc")
-    yaw_inertia: Quantity("kg*m**2", gt=0, doc="carbody moment of inertia about the vertical axis J_zc")
+class Carbody(RigidBody.variant("_Carbody", required=("roll_inertia", "yaw_inertia"),
+                                informational=("pitch_inertia",))):
+    """The carbody (:class:`~raildyn.params.schemas.blocks.RigidBody`: mass m_c, J_xc, J_zc; no pitch in the
+    lateral model). Height reference: ``cog_height`` is measured from the **secondary suspension plane** up
+    (not from the top of rail; the vehicle schema's ``cog`` is above the top of rail: secondary plane height +
+    cog_height), ``floor_depth`` from the centre of mass down."""
+
     cog_height: Quantity("m", ge=0, doc="height h_c of the carbody centre of mass above the secondary "
                                         "suspension plane")
     floor_depth: Quantity("m", doc="distance h_p from the carbody centre of mass down to the floor (seed 003, "
@@ -50,10 +54,12 @@ class Carbody(Schema):
     pivot_half_distance: Quantity("m", gt=0, doc="half the bogie pivot distance a_c (2a_c in the seed)")
 
 
-class Bogie(Schema):
-    mass: Quantity("kg", gt=0, doc="bogie frame mass m_b")
-    roll_inertia: Quantity("kg*m**2", gt=0, doc="bogie frame moment of inertia about the longitudinal axis J_xb")
-    yaw_inertia: Quantity("kg*m**2", gt=0, doc="bogie frame moment of inertia about the vertical axis J_zb")
+class Bogie(RigidBody.variant("_Bogie", required=("roll_inertia", "yaw_inertia"),
+                              informational=("pitch_inertia",))):
+    """A bogie frame (:class:`~raildyn.params.schemas.blocks.RigidBody`: m_b, J_xb, J_zb). Height reference:
+    its centre of mass lies ``cog_above_primary`` above the **primary suspension plane** (at axle height) and
+    ``cog_below_secondary`` below the **secondary suspension plane**."""
+
     cog_above_primary: Quantity("m", ge=0, doc="height h_b1 of the bogie centre of mass above the primary "
                                                "suspension plane")
     cog_below_secondary: Quantity("m", ge=0, doc="distance h_b2 of the bogie centre of mass below the "
@@ -61,42 +67,42 @@ class Bogie(Schema):
     half_wheelbase: Quantity("m", gt=0, doc="half the bogie wheelbase a_b (2a_b in the seed)")
 
 
-class Wheelset(Schema):
-    mass: Quantity("kg", gt=0, doc="wheelset mass m_o")
-    yaw_inertia: Quantity("kg*m**2", gt=0, doc="wheelset moment of inertia about the vertical axis J_zo")
-    spin_inertia: Quantity("kg*m**2", ge=0, doc="wheelset moment of inertia about its axle J_yo (gyroscopic "
-                                                "term of eq. 8)")
+class Wheelset(WheelsetInertia.variant("_Wheelset", required=("yaw_inertia", "spin_inertia"),
+                                       informational=("roll_inertia",))):
+    """A wheelset (:class:`~raildyn.params.schemas.blocks.WheelsetInertia`: m_o, J_zo and the spin inertia J_yo
+    of the gyroscopic term of eq. 8; no roll in the lateral model, so ``roll_inertia`` is not used). Its axle is
+    at the rolling radius ``contact.rolling_radius`` above the top of rail, the primary suspension plane."""
 
 
-class Secondary(Schema):
-    kx: Quantity("N/m", ge=0, doc="longitudinal stiffness of one of the two secondary springs of a bogie k_xc")
-    ky: Quantity("N/m", gt=0, doc="lateral stiffness of one of the two secondary springs of a bogie k_yc")
-    kz: Quantity("N/m", gt=0, doc="vertical stiffness of one of the two secondary springs of a bogie k_zc")
-    cx: Quantity("N*s/m", ge=0, doc="damping of one of the two longitudinal (anti-yaw) dampers of a bogie c_xc "
-                                    "(or damping_ratios.zeta_xc)") = None
-    cy: Quantity("N*s/m", ge=0, doc="lateral damping of the secondary suspension of one bogie c_yc (or "
-                                    "damping_ratios.zeta_yc)") = None
-    cz: Quantity("N*s/m", ge=0, doc="damping of one of the two vertical secondary dampers of a bogie c_zc")
-    half_base: Quantity("m", gt=0, doc="half the lateral base of the secondary suspension b_c")
+class Secondary(LinearStage.variant("_Secondary", required=("cz",))):
+    """The secondary suspension of one bogie (:class:`~raildyn.params.schemas.blocks.LinearStage`, values per
+    element: two springs k_xc, k_yc, k_zc at +/- b_c = ``half_base``, two vertical dampers c_zc, two
+    longitudinal (anti-yaw) dampers c_xc (or ``damping_ratios.zeta_xc``)), with the lateral damping ``cy`` =
+    c_yc of the **whole bogie** (one damper in the seed; or ``damping_ratios.zeta_yc``) and an anti-roll bar.
+    Height reference: the secondary plane lies ``bogie.cog_below_secondary`` above the bogie's centre of mass and
+    ``carbody.cog_height`` below the carbody's."""
+
     anti_roll: Quantity("N*m/rad", ge=0, doc="roll stiffness of the anti-roll bar of one bogie k_phi_c") = 0.0
 
 
-class Primary(Schema):
-    kx: Quantity("N/m", gt=0, doc="longitudinal stiffness of one axle-box element k_xb (two per wheelset)")
-    ky: Quantity("N/m", gt=0, doc="lateral stiffness of one axle-box element k_yb (two per wheelset)")
-    kz: Quantity("N/m", gt=0, doc="vertical stiffness of one axle-box element k_zb (two per wheelset)")
-    cx: Quantity("N*s/m", ge=0, doc="longitudinal damping of one axle-box element c_xb (or "
-                                    "damping_ratios.zeta_xb)") = None
-    cy: Quantity("N*s/m", ge=0, doc="lateral damping of one axle-box element c_yb (or damping_ratios.zeta_yb)") = None
-    cz: Quantity("N*s/m", ge=0, doc="vertical damping of one axle-box element c_zb")
-    half_base: Quantity("m", gt=0, doc="half the lateral base of the primary suspension b_b")
+class Primary(LinearStage.variant("_Primary", required=("cz",))):
+    """The primary suspension of one wheelset (:class:`~raildyn.params.schemas.blocks.LinearStage`, values per
+    axle-box element, two per wheelset at +/- b_b = ``half_base``: k_xb, k_yb, k_zb, c_xb (or
+    ``damping_ratios.zeta_xb``), c_yb (or ``damping_ratios.zeta_yb``), c_zb). Height reference: the primary
+    plane is at axle height, ``bogie.cog_above_primary`` below the bogie's centre of mass."""
 
 
 _CHI = ("chi_x", "chi_y", "chi_s")
 _AXES = ("semi_axis_a", "semi_axis_b")
 
 
-class Contact(Schema):
+class Contact(ContactMaterial):
+    """Wheel-rail contact of the 17-DOF model (seed 003, eqs. 7-10), on the shared steel constants
+    (:class:`~raildyn.params.schemas.blocks.ContactMaterial`: ``young``, formerly ``young_modulus``, and
+    ``poisson``). Height reference: the rolling radius r_o is the axle height above the contact points."""
+
+    RENAMED = {"young_modulus": "young"}
+
     wheel_load: Quantity("N", gt=0, doc="static wheel load Q_o (default: (m_c + 2 m_b + 4 m_o) g / 8)") = None
     rolling_radius: Quantity("m", gt=0, doc="rolling radius r_o of the wheelset in its central position")
     contact_half_distance: Quantity("m", gt=0, doc="half the lateral distance of the contact points e_o")
@@ -110,8 +116,6 @@ class Contact(Schema):
     chi_s: Quantity("1", ge=0, doc="spin-lateral creep coefficient chi_s = f23 / (r_o N)") = None
     semi_axis_a: Quantity("m", gt=0, doc="contact ellipse semi-axis a along the rolling direction") = None
     semi_axis_b: Quantity("m", gt=0, doc="contact ellipse semi-axis b across the rolling direction") = None
-    young_modulus: Quantity("Pa", gt=0, doc="Young's modulus of wheel and rail steel E") = 2.1e11
-    poisson: float = Field(0.3, ge=0.0, le=0.5, description="Poisson's ratio of wheel and rail steel nu")
 
     @model_validator(mode="after")
     def _one_creep_source(self):
@@ -171,4 +175,9 @@ class BogieVehicleLateralParams(Schema):
                    if getattr(getattr(self, body), c) is None and getattr(r, z) is None]
         if missing:
             raise ValueError(f"damping not given: {', '.join(missing)}")
+        zero = [f"{st}.{k}" for st, ks in (("secondary", ("ky", "kz")), ("primary", ("kx", "ky", "kz")))
+                for k in ks if getattr(getattr(self, st), k) <= 0]
+        if zero:
+            raise ValueError(f"{', '.join(zero)} must be > 0 N/m: the 17-DOF model's bodies are held only by "
+                             "these springs")
         return self

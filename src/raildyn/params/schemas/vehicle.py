@@ -16,15 +16,22 @@ from typing import Annotated, Literal
 from pydantic import Field, model_validator
 
 from raildyn.params.schema import Quantity, Schema, register_schema
-from raildyn.params.schemas.blocks import Body, ContactBlock, LeafSpringLaw, Numerics, Point, Wheelset
+from raildyn.params.schemas.blocks import (
+    AxleGuardLaw,
+    Body,
+    BuffersLaw,
+    Connection,
+    ContactBlock,
+    DrawGearLaw,
+    LeafSpringLaw,
+    Numerics,
+    Wheelset,
+)
 
 AXES = ("x", "y", "z", "roll", "pitch", "yaw")
 
 
-class _Conn(Schema):
-    name: str = Field(description="connection name, unique")
-    a: Point
-    b: Point
+_Conn = Connection  # the shared block (blocks.Connection: name, end points a and b)
 
 
 class SpringDamper(_Conn):
@@ -109,43 +116,19 @@ class UICLink(_Conn):
         return self
 
 
-class AxleGuard(_Conn):
+class AxleGuard(_Conn, AxleGuardLaw):
     type: Literal["axle_guard"]
-    k: Quantity("N/m", gt=0, doc="stiffness beyond the clearance")
-    clearance_lateral: Quantity("m", ge=0, doc="lateral clearance")
-    clearance_longitudinal: Quantity("m", ge=0, doc="longitudinal clearance")
 
 
-class Buffers(_Conn):
+class Buffers(_Conn, BuffersLaw):
     """Buffer pair (seed 002, eqs. 6-14): a = rear buffer plane of the front vehicle, b = front buffer plane
     of the rear vehicle (both on the centre line; the buffers at +/- half_spacing)."""
 
     type: Literal["buffers"]
-    k: list[Quantity("1", doc="k0 [N/m] .. k4 [N/m^5] (eq. 11)")]
-    r0: Quantity("N*s/m", gt=0, doc="regularising linear damping")
-    r1: Quantity("N*s/m**2", ge=0, doc="damping r1 (eq. 11)")
-    head_radius: Quantity("m", gt=0, doc="buffer head radius R1")
-    friction: Quantity("1", ge=0, doc="friction across the heads")
-    half_spacing: Quantity("m", gt=0, doc="half the lateral buffer spacing")
-
-    @model_validator(mode="after")
-    def _five(self):
-        if len(self.k) != 5:
-            raise ValueError(f"k needs the 5 coefficients k0..k4 of eq. (11), got {len(self.k)}")
-        return self
 
 
-class DrawGear(_Conn):
+class DrawGear(_Conn, DrawGearLaw):
     type: Literal["draw_gear"]
-    k: list[Quantity("1", doc="k0 .. k4 of eq. (15), SI")]
-    r0: Quantity("N*s/m", ge=0, doc="damping r0 (eq. 15)")
-    r1: Quantity("N*s/m**2", ge=0, doc="damping r1 (eq. 15)")
-
-    @model_validator(mode="after")
-    def _five(self):
-        if len(self.k) != 5:
-            raise ValueError(f"k needs the 5 coefficients k0..k4 of eq. (15), got {len(self.k)}")
-        return self
 
 
 class FrictionWedge(_Conn):

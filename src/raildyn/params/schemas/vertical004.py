@@ -5,7 +5,13 @@ centre of the spring layout). A body's centre of mass sits at ``(e_x, e_y)`` fro
 its deviation moment ``D_xy = integral x y dm`` [kg m^2] about its own centre of mass turns the principal axes
 of inertia away from x, y and couples roll and pitch through the mass matrix (seed 004, eq. 8, s23 = -Dyx/Jx).
 
-A body is given either by its moments of inertia ``Jx``, ``Jy`` (about axes through its centre of mass) or as a
+Bodies and wheelsets are the shared blocks (:mod:`raildyn.params.schemas.blocks`: ``mass``, ``roll_inertia``,
+``pitch_inertia``, ``yaw_inertia``; the seed's ``Jx``, ``Jy``, ``Jz`` are still read, with a DeprecationWarning).
+Heights: a body has no height of its own in these vertical models (``added_masses.z`` is measured from the body's
+centre of mass); springs act along z.
+
+A body is given either by its moments of inertia ``roll_inertia``, ``pitch_inertia`` (J_x, J_y about axes
+through its centre of mass) or as a
 uniform box of ``size`` = [length, width, height]; ``added_masses`` (counterweights, payload blocks) are fixed
 to it with the parallel-axis theorem (:func:`raildyn.inertia.combine`), which moves the centre of mass and
 creates ``D_xy`` the way the laboratory counterweights of seed 004 do.
@@ -16,16 +22,20 @@ from __future__ import annotations
 from pydantic import Field, model_validator
 
 from raildyn.params.schema import Quantity, Schema, register_schema
+from raildyn.params.schemas.blocks import HertzNormalContact, Mass, RigidBody, SpringDamper1D, WheelsetInertia
+
+#: seed 004's notation of the moments of inertia, accepted as deprecated keys (the shared blocks' names)
+_J_RENAMED = {"Jx": "roll_inertia", "Jy": "pitch_inertia", "Jz": "yaw_inertia"}
 
 __all__ = ["BodySpec", "AddedMass", "PlateSupport", "RigidPlateParams", "TwoAxleVerticalParams",
            "BogieVertical9Params"]
 
 
-class AddedMass(Schema):
-    """A mass fixed to a body: a point mass, or a uniform box when ``size`` is given."""
+class AddedMass(Mass):
+    """A mass fixed to a body (:class:`~raildyn.params.schemas.blocks.Mass`): a point mass, or a uniform box when
+    ``size`` is given; its height ``z`` above the body's centre of mass."""
 
     name: str = ""
-    mass: Quantity("kg", gt=0, doc="mass of the added block")
     x: Quantity("m", doc="x of its centre of mass from the geometric centre (forward +)")
     y: Quantity("m", doc="y of its centre of mass from the geometric centre (left +)")
     z: Quantity("m", doc="height of its centre of mass above the body's centre of mass") = 0.0
@@ -39,15 +49,17 @@ class AddedMass(Schema):
         return self
 
 
-class BodySpec(Schema):
-    """A rigid body in vertical motion (w, phi_x, phi_y about its centre of mass)."""
+class BodySpec(RigidBody.variant("_BodySpec", informational=("yaw_inertia",))):
+    """A rigid body in vertical motion (w, phi_x, phi_y about its centre of mass): the shared
+    :class:`~raildyn.params.schemas.blocks.RigidBody` (``roll_inertia``, ``pitch_inertia``, or a box ``size``;
+    ``yaw_inertia`` informational; ``mass`` without the added masses), with the offsets of its centre of mass
+    from the geometric centre."""
 
-    mass: Quantity("kg", gt=0, doc="mass of the body without added masses")
-    Jx: Quantity("kg*m**2", gt=0, doc="roll moment of inertia about x through the centre of mass") | None = None
-    Jy: Quantity("kg*m**2", gt=0, doc="pitch moment of inertia about y through the centre of mass") | None = None
-    Jz: Quantity("kg*m**2", gt=0, doc="yaw moment of inertia", informational=True) | None = None
+    RENAMED = _J_RENAMED
+
     size: list[Quantity("m", gt=0, doc="edge of the box")] | None = Field(
-        default=None, description="[length, width, height] of a uniform box, instead of Jx, Jy")
+        default=None, description="[length, width, height] of a uniform box, instead of roll_inertia, "
+        "pitch_inertia")
     Dxy: Quantity("kg*m**2", doc="deviation moment integral x y dm about the centre of mass") = 0.0
     e_x: Quantity("m", doc="centre of mass ahead of the geometric centre") = 0.0
     e_y: Quantity("m", doc="centre of mass left of the geometric centre") = 0.0
@@ -59,21 +71,21 @@ class BodySpec(Schema):
         if self.size is not None:
             if len(self.size) != 3:
                 raise ValueError(f"size needs 3 edges [length, width, height], got {len(self.size)}")
-            if self.Jx is not None or self.Jy is not None:
-                raise ValueError("give either size (a uniform box) or Jx and Jy, not both")
-        elif self.Jx is None or self.Jy is None:
-            raise ValueError("give the moments of inertia Jx and Jy, or size = [length, width, height]")
+            if self.roll_inertia is not None or self.pitch_inertia is not None:
+                raise ValueError("give either size (a uniform box) or roll_inertia and pitch_inertia (Jx, Jy), "
+                                 "not both")
+        elif self.roll_inertia is None or self.pitch_inertia is None:
+            raise ValueError("give the moments of inertia roll_inertia and pitch_inertia (Jx, Jy), or size = "
+                             "[length, width, height]")
         return self
 
 
-class PlateSupport(Schema):
-    """A vertical spring-damper under the plate at (x, y)."""
+class PlateSupport(SpringDamper1D):
+    """A vertical spring-damper under the plate at (x, y) (:class:`~raildyn.params.schemas.blocks.SpringDamper1D`)."""
 
     name: str = Field(min_length=1, description="designation of the support (wheel A, B, C, D)")
     x: Quantity("m", doc="x of the spring from the geometric centre")
     y: Quantity("m", doc="y of the spring from the geometric centre")
-    k: Quantity("N/m", gt=0, doc="spring stiffness")
-    c: Quantity("N*s/m", ge=0, doc="viscous damping of the parallel damper") = 0.0
 
 
 def _unique_names(items, what):
@@ -98,28 +110,24 @@ class RigidPlateParams(Schema):
         return self
 
 
-class Corner(Schema):
-    """The suspension at one corner of a two-axle vehicle."""
+class Corner(SpringDamper1D):
+    """The suspension at one corner of a two-axle vehicle (:class:`~raildyn.params.schemas.blocks.SpringDamper1D`:
+    vertical stiffness ``k`` and damping ``c`` at this corner)."""
 
     name: str = Field(description="axle and side: 1L, 1R (leading axle), 2L, 2R")
-    k: Quantity("N/m", gt=0, doc="vertical stiffness of the suspension at this corner")
-    c: Quantity("N*s/m", ge=0, doc="vertical viscous damping at this corner") = 0.0
 
 
-class WheelsetSpec(Schema):
-    """A wheelset as an unsprung mass: bounce w and roll phi_x."""
+class WheelsetSpec(WheelsetInertia.variant("_WheelsetSpec", required=("roll_inertia",),
+                                           informational=("yaw_inertia", "spin_inertia"))):
+    """A wheelset as an unsprung mass with its axle boxes: bounce w and roll phi_x
+    (:class:`~raildyn.params.schemas.blocks.WheelsetInertia`; ``Jx`` is the deprecated name of ``roll_inertia``)."""
 
-    mass: Quantity("kg", gt=0, doc="unsprung mass of one wheelset with axle boxes")
-    Jx: Quantity("kg*m**2", gt=0, doc="roll moment of inertia of one wheelset")
+    RENAMED = _J_RENAMED
 
 
-class ContactSpec(Schema):
-    """Linearised Hertz wheel-rail contact (one spring under each wheel)."""
-
-    wheel_radius: Quantity("m", gt=0, doc="nominal rolling radius (sets the Hertz coefficient)")
-    hertz_coefficient: Quantity("m/N**(2/3)", gt=0, doc="G in delta = G N^(2/3)") | None = None
-    stiffness: Quantity("N/m", gt=0, doc="contact stiffness, instead of linearising Hertz") | None = None
-    c: Quantity("N*s/m", ge=0, doc="contact damping per wheel") = 0.0
+class ContactSpec(HertzNormalContact):
+    """Linearised Hertz wheel-rail contact, one spring under each wheel
+    (:class:`~raildyn.params.schemas.blocks.HertzNormalContact`)."""
 
 
 class Excitation(Schema):
@@ -157,23 +165,22 @@ class TwoAxleVerticalParams(Schema):
         return self
 
 
-class BogieSpring(Schema):
-    """A vertical spring-damper of a bogie vehicle, placed relative to its bogie's centre."""
+class BogieSpring(SpringDamper1D):
+    """A vertical spring-damper of a bogie vehicle (:class:`~raildyn.params.schemas.blocks.SpringDamper1D`),
+    placed relative to its bogie's centre."""
 
     name: str = Field(min_length=1, description="designation, e.g. 1L1 (bogie 1, left, first axle)")
     bogie: int = Field(ge=1, le=2, description="bogie 1 (leading) or 2")
     x: Quantity("m", doc="x from the bogie centre (forward +)")
     y: Quantity("m", doc="y from the vehicle centre line (left +)")
-    k: Quantity("N/m", gt=0, doc="vertical stiffness")
-    c: Quantity("N*s/m", ge=0, doc="vertical viscous damping") = 0.0
 
 
-class BogieFrame(Schema):
-    """A bogie frame: symmetric mass (centre of mass at its geometric centre)."""
+class BogieFrame(RigidBody.variant("_BogieFrame", required=("roll_inertia", "pitch_inertia"),
+                                   informational=("yaw_inertia",))):
+    """A bogie frame (:class:`~raildyn.params.schemas.blocks.RigidBody`, sprung by the primary suspension):
+    symmetric mass, centre of mass at its geometric centre."""
 
-    mass: Quantity("kg", gt=0, doc="bogie frame mass (sprung by the primary suspension)")
-    Jx: Quantity("kg*m**2", gt=0, doc="roll moment of inertia")
-    Jy: Quantity("kg*m**2", gt=0, doc="pitch moment of inertia")
+    RENAMED = _J_RENAMED
 
 
 @register_schema("bogie_vertical9")

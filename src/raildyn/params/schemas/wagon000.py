@@ -23,19 +23,24 @@ read with ``t`` as the tonne-force):
 from __future__ import annotations
 
 from raildyn.params.schema import Quantity, Schema, register_schema
+from raildyn.params.schemas.blocks import Mass, Payload, SpringSet
 
 __all__ = ["WagonBody", "Freight", "Suspension", "WagonGeometry", "FreightWagonVertical"]
 
 
-class WagonBody(Schema):
-    mass: Quantity("kg", gt=0, doc="mass of the empty body (sprung, without the bogies)")
+class WagonBody(Mass):
+    """The empty body (:class:`~raildyn.params.schemas.blocks.Mass`: sprung, without the bogies) as a uniform
+    box; its centre of mass is the origin of the schema's frame (no height above rail in this vertical model)."""
+
     length: Quantity("m", gt=0, doc="length of the body box (along x)")
     width: Quantity("m", gt=0, doc="width of the body box (along y)")
     height: Quantity("m", gt=0, doc="height of the body box (along z)")
 
 
-class Freight(Schema):
-    mass: Quantity("kg", ge=0, doc="mass of the freight (0 for an empty wagon)")
+class Freight(Payload):
+    """The freight (:class:`~raildyn.params.schemas.blocks.Payload`, 0 for an empty wagon) as a uniform block;
+    height reference: ``z0`` is measured from the empty body's centre of mass (up positive)."""
+
     x0: Quantity("m", doc="longitudinal offset of the freight's centre of mass (> 0 towards the front bogie)")
     b0: Quantity("m", doc="lateral offset of the freight's centre of mass (> 0 to the left)")
     z0: Quantity("m", doc="vertical offset of the freight's centre of mass from the body's (> 0 up)")
@@ -44,9 +49,8 @@ class Freight(Schema):
     height: Quantity("m", gt=0, doc="height of the freight block (along z)")
 
 
-class Suspension(Schema):
-    stiffness: Quantity("N/m", gt=0, doc="vertical stiffness of one spring set")
-    damping: Quantity("N*s/m", ge=0, doc="equivalent viscous resistance of the friction damper of one spring set")
+class Suspension(SpringSet):
+    """One of the four spring sets (:class:`~raildyn.params.schemas.blocks.SpringSet`), vertical."""
 
 
 class WagonGeometry(Schema):
