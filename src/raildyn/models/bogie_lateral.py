@@ -82,6 +82,7 @@ __all__ = [
     "dampers_from_ratios",
     "damping_ratios",
     "LATERAL_DOFS",
+    "lateral_params_from_vehicle",
 ]
 
 #: DOF names in the order of the matrices.
@@ -366,6 +367,17 @@ class BogieVehicleLateral:
         self.yaw_radii = (i_zc, i_zb)
         return vals, source
 
+    @classmethod
+    def from_vehicle(cls, vehicle, contact, *, floor_depth: float, wheel_load: float | None = None,
+                     **options) -> BogieVehicleLateral:
+        """The 17-DOF model of a four-axle bogie vehicle described by a ``vehicle`` file (one file per vehicle:
+        e.g. ``"coach003"``) with the linear contact ``contact`` (an
+        :class:`~raildyn.assembly.linear_contact.EquivalentContact` or a ``[contact]`` table of this schema):
+        :func:`lateral_params_from_vehicle` derives the parameter set; ``options`` go to the constructor."""
+        gravity = options.get("gravity", G0)
+        return cls(lateral_params_from_vehicle(vehicle, contact, floor_depth=floor_depth, wheel_load=wheel_load,
+                                               gravity=gravity), **options)
+
     def damping_ratios(self) -> dict:
         """Damping ratios zeta_xc, zeta_yc, zeta_xb, zeta_yb of eqs. (30)-(31) of the resolved dampers [-]."""
         v = self.values
@@ -573,3 +585,243 @@ def _check_speed(speed) -> float:
         raise ValueError(f"speed must be a finite number > 0 m/s (the creep terms of eqs. 7-8 scale with 1/V), "
                          f"got {speed!r}")
     return V
+
+
+# ------------------------------------------------------------------------------------------ from a vehicle file
+def _contact_from_equivalent(ec, Q: float) -> dict:
+    """The 17-DOF contact keys (seed 003, eqs. 7-10) of an equivalent contact ``ec``
+    (:class:`raildyn.assembly.linear_contact.EquivalentContact`) at the wheel load ``Q`` [N]:
+
+    - ``chi_x = f11 / Q``, ``chi_y = f22 / Q``, ``chi_s = f23 / (r0 Q)``;
+    - the contact angle from the creep factor of eq. (9), ``phi = e0 / (e0 - r0 gamma_o)``:
+      ``gamma_o = e0 (1 - 1 / phi) / r0`` (and eq. 9's ``lambda = phi - 1`` must be the gyroscopic roll);
+    - the profile radii rho_w > rho_r from the two remaining equations, the effective conicity
+      ``gamma_e = rho_w gamma_o / (rho_w - rho_r)`` (Table 2) and the gravitational stiffness
+      ``k_g = 2 Q eps_s (1 - chi_s eps_o) / e0`` (eq. 7), solved for ``d = rho_w - rho_r`` by Brent's method
+      (with ``gamma_o = 0``, eq. 7 gives ``d = 2 Q (1 - chi_s) / k_g`` and rho_w is not fixed: then
+      ``rho_w = 2 d`` is taken; nothing in eqs. 1-8 depends on it).
+    """
+    from scipy.optimize import brentq
+
+    if ec.spin_in_yaw:
+        raise ValueError("the 17-DOF model (seed 003, eq. 8) has no spin-creep yaw moment: give an EquivalentContact "
+                         "with spin_in_yaw=False")
+    e0, r0, phi = ec.contact_half_distance, ec.rolling_radius, ec.lateral_creep_factor
+    if not (1.0 <= phi < 10.0):
+        raise ValueError(f"EquivalentContact.lateral_creep_factor = {phi!r}: eq. (9) of seed 003 needs "
+                         "phi = e0 / (e0 - r0 gamma_o) >= 1")
+    lam = phi - 1.0
+    if not math.isclose(ec.gyroscopic_roll, lam, rel_tol=1e-9, abs_tol=1e-12):
+        raise ValueError(f"EquivalentContact.gyroscopic_roll = {ec.gyroscopic_roll!r} but eq. (9) of seed 003 ties "
+                         f"it to the lateral creep factor: lambda = phi - 1 = {lam!r}")
+    chi_x, chi_y, chi_s = ec.f11 / Q, ec.f22 / Q, ec.f23 / (r0 * Q)
+    g_o = e0 * (1.0 - 1.0 / phi) / r0
+    ge, kg = ec.conicity, ec.gravitational_stiffness
+    if not kg > 0:
+        raise ValueError(f"EquivalentContact.gravitational_stiffness = {kg!r} N/m: the 17-DOF model's eq. (7) needs "
+                         "k_g > 0 (hollow wheel on a rail head)")
+
+    def kg_of(d):
+        rho_w = ge * d / g_o
+        rho_r = rho_w - d
+        nt = contact_notations(r0, e0, g_o, rho_w, rho_r)
+        return 2 * Q * nt["eps_s"] * (1 - chi_s * nt["eps_o"]) / e0
+
+    if g_o == 0.0:
+        d = 2 * Q * (1 - chi_s) / kg
+        rho_w = 2 * d
+    else:
+        if not ge > g_o:
+            raise ValueError(f"EquivalentContact.conicity = {ge!r} must exceed the contact angle {g_o!r} rad that its "
+                             "lateral creep factor gives (rho_w gamma_o / (rho_w - rho_r) > gamma_o)")
+        lo, hi = 1e-6, 1e3
+        flo, fhi = kg_of(lo) - kg, kg_of(hi) - kg
+        if flo * fhi > 0:
+            raise ValueError(f"no profile radii reproduce the gravitational stiffness {kg:.6g} N/m with conicity "
+                             f"{ge:g} and contact angle {g_o:.6g} rad (seed 003, eqs. 7 and 9)")
+        d = brentq(lambda d: kg_of(d) - kg, lo, hi, xtol=1e-15, rtol=1e-15, maxiter=200)
+        rho_w = ge * d / g_o
+    return {"wheel_load": Q, "rolling_radius": r0, "contact_half_distance": e0, "contact_angle": g_o,
+            "wheel_profile_radius": rho_w, "rail_profile_radius": rho_w - d, "effective_conicity": ge,
+            "chi_x": chi_x, "chi_y": chi_y, "chi_s": chi_s}
+
+
+def lateral_params_from_vehicle(vehicle, contact, *, floor_depth: float, wheel_load: float | None = None,
+                                gravity: float = G0):
+    """The ``bogie_vehicle_lateral`` parameter set (seed 003's 17-DOF model) of a four-axle bogie vehicle
+    described by a ``vehicle`` file, with the linear contact ``contact``.
+
+    Parameters
+    ----------
+    vehicle : ParameterSet, bundled name or path of schema ``vehicle``
+        One carbody, two bogie frames, four wheelsets; linear ``spring_damper`` connections only: two per wheelset
+        between its bogie and it (primary) at y = +/- b_b, two per bogie between the carbody and it (secondary) at
+        y = +/- b_c, every element of a stage alike.
+    contact : EquivalentContact or dict
+        An :class:`~raildyn.assembly.linear_contact.EquivalentContact` (converted by
+        :func:`_contact_from_equivalent`), or the ``[contact]`` table of a ``bogie_vehicle_lateral`` set (keys
+        and units of that schema).
+    floor_depth : float
+        h_p [m], the floor's depth below the carbody's centre of mass (outputs of eqs. 20-21; a vehicle file
+        has no floor).
+    wheel_load : float, optional
+        Q_o [N] per wheel (default: the vehicle's weight over its 8 wheels, ``sum m g / 8``).
+    gravity : float
+        g [m/s^2] of the default wheel load.
+
+    How the 17-DOF keys come from the file (heights above the top of rail there, relative to the suspension
+    planes in the 17-DOF schema): ``carbody.cog_height = z_carbody - z_secondary``, ``bogie.cog_above_primary =
+    z_bogie - z_primary``, ``bogie.cog_below_secondary = z_secondary - z_bogie``; ``pivot_half_distance = |x_bogie
+    - x_carbody|``, ``half_wheelbase = |x_wheelset - x_bogie|``; per-element ``kx, ky, kz, cx, cz`` of each stage
+    and ``half_base = |y|`` of its elements; ``secondary.cy`` the lateral damping of the whole bogie (sum over its
+    elements); ``secondary.anti_roll`` the sum of the elements' roll stiffness ``k_rot[0]``; roll and yaw inertia
+    the diagonal of each body's tensor. Anything the 17-DOF model cannot represent (other element types, track
+    connections, asymmetry, roll-yaw products of inertia, rotational stiffness other than the roll bar) is an
+    error naming the connection or body.
+    """
+    from raildyn.assembly.linear_contact import EquivalentContact
+
+    vp = _params.load(vehicle)
+    src = vp.source
+    if vp.schema != "vehicle":
+        raise _params.ParameterError(src, [f"key 'schema': {vp.schema!r}; lateral_params_from_vehicle needs a "
+                                           "vehicle description (schema = \"vehicle\")"])
+    v = vp.values
+
+    def fail(msg):
+        raise _params.ParameterError(src, [msg])
+
+    bodies = {b.name: b for b in v.bodies}
+    wsets = {w.name: w for w in v.wheelsets}
+    if len(wsets) != 4:
+        fail(f"key 'wheelsets': the 17-DOF model has 4 wheelsets, the file has {len(wsets)}")
+    other = [c.name for c in v.connections if c.type != "spring_damper"]
+    if other:
+        fail(f"connections {', '.join(other)}: the 17-DOF model has linear spring-dampers only (type = "
+             "\"spring_damper\")")
+    track = [c.name for c in v.connections if "track" in (c.a.body, c.b.body)]
+    if track:
+        fail(f"connections {', '.join(track)}: the 17-DOF model has no connection to the track")
+    prim, sec = [], []
+    for c in v.connections:
+        ends = {c.a.body, c.b.body}
+        if ends & set(wsets):
+            prim.append(c)
+        else:
+            sec.append(c)
+    bogies = sorted({e for c in prim for e in (c.a.body, c.b.body) if e in bodies},
+                    key=lambda n: -bodies[n].cog[0])
+    carb = sorted(set(bodies) - set(bogies))
+    if len(bogies) != 2 or len(carb) != 1:
+        fail(f"key 'bodies': the 17-DOF model has one carbody and two bogies holding the wheelsets; the file's "
+             f"wheelsets hang from {bogies or 'no body'}, other bodies: {carb}")
+    cb, (b1, b2) = bodies[carb[0]], (bodies[n] for n in bogies)
+
+    def one(values, what, rel=1e-9):
+        vals = [float(x) for x in values]
+        if any(not math.isclose(x, vals[0], rel_tol=rel, abs_tol=1e-12) for x in vals):
+            fail(f"{what} differ ({', '.join(f'{x:g}' for x in vals)}): the 17-DOF model needs a symmetric "
+                 "vehicle")
+        return vals[0]
+
+    def diag(body, name):
+        J = body.inertia.matrix()
+        if abs(J[0, 2]) > 1e-9 * max(J[0, 0], J[2, 2]):
+            fail(f"bodies '{name}'.inertia: a roll-yaw product of inertia ({J[0, 2]:g} kg m^2), which the 17-DOF "
+                 "model (diagonal mass matrix) has not")
+        return float(J[0, 0]), float(J[2, 2])
+
+    def stage(conns, what, n_expected):
+        if len(conns) != n_expected:
+            fail(f"{what}: {n_expected} spring-dampers expected (two per {'wheelset' if n_expected == 8 else 'bogie'}"
+                 f"), the file has {len(conns)}: {', '.join(c.name for c in conns)}")
+        for c in conns:
+            if (c.a.x, c.a.y, c.a.z) != (c.b.x, c.b.y, c.b.z):
+                fail(f"connection '{c.name}': its ends a and b are at different points; the 17-DOF model's elements "
+                     "join coincident points")
+            if any(c.k_rot[1:]) or any(c.c_rot):
+                fail(f"connection '{c.name}': rotational stiffness about y, z or rotational damping, which the "
+                     "17-DOF model has not (only an anti-roll bar, k_rot[0], in the secondary)")
+        if what == "primary" and any(c.k_rot[0] for c in conns):
+            fail("primary connections: rotational stiffness k_rot, which the 17-DOF model has not")
+        k = [one([c.k[i] for c in conns], f"{what} stiffnesses k[{i}]") for i in range(3)]
+        cc = [one([c.c[i] for c in conns], f"{what} dampings c[{i}]") for i in range(3)]
+        b = one([abs(c.a.y) for c in conns], f"{what} lateral positions |y|")
+        z = one([c.a.z for c in conns], f"{what} heights z")
+        for side in (1, -1):
+            if sum(1 for c in conns if c.a.y * side > 0) != n_expected // 2:
+                fail(f"{what}: one element each side (y = +/- b) per {'wheelset' if n_expected == 8 else 'bogie'} "
+                     "expected")
+        return k, cc, b, z, sum(c.k_rot[0] for c in conns) / (n_expected // 2)
+
+    (kxb, kyb, kzb), (cxb, cyb, czb), b_b, z_p, _ = stage(prim, "primary", 8)
+    (kxc, kyc, kzc), (cxc, cyc, czc), b_c, z_s, k_phi = stage(sec, "secondary", 4)
+    m_b = one([b1.mass, b2.mass], "bogie masses")
+    J_xb = one([diag(b1, b1.name)[0], diag(b2, b2.name)[0]], "bogie roll inertias")
+    J_zb = one([diag(b1, b1.name)[1], diag(b2, b2.name)[1]], "bogie yaw inertias")
+    J_xc, J_zc = diag(cb, cb.name)
+    z_b = one([b1.cog[2], b2.cog[2]], "bogie centre-of-mass heights")
+    a_c = one([b1.cog[0] - cb.cog[0], cb.cog[0] - b2.cog[0]], "bogie pivot distances from the carbody centre")
+    ws_by_bogie = {n: sorted({e for c in prim if n in (c.a.body, c.b.body) for e in (c.a.body, c.b.body)
+                              if e in wsets}) for n in bogies}
+    a_b = one([abs(wsets[w].x - bodies[n].cog[0]) for n, ws in ws_by_bogie.items() for w in ws],
+              "wheelset distances from their bogie centres")
+    m_o = one([w.mass for w in wsets.values()], "wheelset masses")
+    J_zo = one([w.yaw_inertia for w in wsets.values()], "wheelset yaw inertias")
+    J_yo = one([w.spin_inertia for w in wsets.values()], "wheelset spin inertias")
+    if any(abs(b.cog[1]) > 1e-12 for b in (cb, b1, b2)):
+        fail("bodies: a centre of mass off the centre line (cog y != 0), which the 17-DOF model has not")
+    h_c, h_b1, h_b2 = cb.cog[2] - z_s, z_b - z_p, z_s - z_b
+    for key, val in (("carbody centre of mass above the secondary springs", h_c),
+                     ("bogie centre of mass above the primary springs", h_b1),
+                     ("bogie centre of mass below the secondary springs", h_b2)):
+        if val < 0:
+            fail(f"{key}: {val:g} m < 0 (heights of the bodies' cog and of the connection points)")
+
+    Q = wheel_load if wheel_load is not None else (cb.mass + 2 * m_b + 4 * m_o) * gravity / 8
+    if isinstance(contact, EquivalentContact):
+        ct = _contact_from_equivalent(contact, Q)
+        csrc = f"derived: equivalent contact ({contact.source}), seed 003 eqs. 7-10 inverted"
+    elif isinstance(contact, dict):
+        ct = dict(contact)
+        csrc = None
+    else:
+        raise TypeError(f"contact must be an EquivalentContact or a bogie_vehicle_lateral [contact] table, got "
+                        f"{contact!r}")
+    name = vp.name or src
+
+    def d(value, how):
+        return {"value": float(value), "source": f"derived: {name} {how}"}
+
+    raw = {
+        "schema": "bogie_vehicle_lateral",
+        "description": f"The 17-DOF lateral model's parameters derived from the vehicle file {src} "
+                       "(raildyn.models.bogie_lateral.lateral_params_from_vehicle)",
+        "carbody": {"mass": d(cb.mass, f"bodies.{cb.name}.mass"),
+                    "roll_inertia": d(J_xc, f"bodies.{cb.name}.inertia (xx)"),
+                    "yaw_inertia": d(J_zc, f"bodies.{cb.name}.inertia (zz)"),
+                    "cog_height": d(h_c, f"bodies.{cb.name}.cog z minus the secondary connections' z"),
+                    "floor_depth": {"value": float(floor_depth), "source": "user: floor_depth argument"},
+                    "pivot_half_distance": d(a_c, "bogie cog x from the carbody cog x")},
+        "bogie": {"mass": d(m_b, "bogie bodies' mass"), "roll_inertia": d(J_xb, "bogie bodies' inertia (xx)"),
+                  "yaw_inertia": d(J_zb, "bogie bodies' inertia (zz)"),
+                  "cog_above_primary": d(h_b1, "bogie cog z minus the primary connections' z"),
+                  "cog_below_secondary": d(h_b2, "secondary connections' z minus the bogie cog z"),
+                  "half_wheelbase": d(a_b, "wheelset x from their bogie's cog x")},
+        "wheelset": {"mass": d(m_o, "wheelsets' mass"), "yaw_inertia": d(J_zo, "wheelsets' yaw_inertia"),
+                     "spin_inertia": d(J_yo, "wheelsets' spin_inertia")},
+        "secondary": {"kx": d(kxc, "secondary connections' k[0]"), "ky": d(kyc, "secondary connections' k[1]"),
+                      "kz": d(kzc, "secondary connections' k[2]"), "cx": d(cxc, "secondary connections' c[0]"),
+                      "cy": d(2 * cyc, "secondary connections' c[1], both sides of a bogie"),
+                      "cz": d(czc, "secondary connections' c[2]"),
+                      "half_base": d(b_c, "secondary connections' |y|"),
+                      "anti_roll": d(k_phi, "secondary connections' k_rot[0], both sides of a bogie")},
+        "primary": {"kx": d(kxb, "primary connections' k[0]"), "ky": d(kyb, "primary connections' k[1]"),
+                    "kz": d(kzb, "primary connections' k[2]"), "cx": d(cxb, "primary connections' c[0]"),
+                    "cy": d(cyb, "primary connections' c[1]"), "cz": d(czb, "primary connections' c[2]"),
+                    "half_base": d(b_b, "primary connections' |y|")},
+        "contact": ({k: {"value": float(val), "source": csrc} for k, val in ct.items()} if csrc else ct),
+    }
+    if csrc and wheel_load is None:
+        raw["contact"]["wheel_load"]["source"] = f"derived: {name} weight over 8 wheels, g = {gravity:g} m/s^2"
+    return _params._build(raw, f"{src} (17-DOF lateral parameters)", name=f"{name}-lateral")
