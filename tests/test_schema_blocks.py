@@ -32,8 +32,7 @@ from pydantic import BaseModel
 
 from raildyn import params
 from raildyn.params.schema import REGISTRY, Quantity, Schema
-from raildyn.params.schemas import blocks
-from raildyn.params.schemas import discover
+from raildyn.params.schemas import blocks, discover
 
 CONTACT_KEYS = {"wheel_profile", "rail_profile", "wheel", "rail", "rail_inclination", "young", "young_modulus",
                 "poisson", "rolling_radius", "wheel_radius", "hertz_coefficient", "creep_law"}
@@ -100,15 +99,20 @@ def problems(cls) -> list[str]:
     return out
 
 
-def _all_submodels():
-    """(schema name, sub-model) for every registered schema."""
+def _package_schemas() -> dict:
+    """The registered schemas of raildyn's own schema modules (tests may register throw-away ones)."""
     discover()
-    return [(name, c) for name, schema in sorted(REGISTRY.items()) for c in _submodels(schema)]
+    return {n: s for n, s in REGISTRY.items() if s.__module__.startswith("raildyn.params.schemas.")}
+
+
+def _all_submodels():
+    """(schema name, sub-model) for every registered schema of the package."""
+    return [(name, c) for name, schema in sorted(_package_schemas().items()) for c in _submodels(schema)]
 
 
 def test_every_schema_builds_on_the_shared_blocks():
     subs = _all_submodels()
-    assert len({n for n, _ in subs}) == len(REGISTRY) >= 10
+    assert len({n for n, _ in subs}) == len(_package_schemas()) >= 10
     bad = sorted({f"[{schema}] {p}" for schema, c in subs for p in problems(c)})
     assert not bad, "\n".join(bad)
     # the rule sees what it is about: each kind occurs, across the older linear schemas too

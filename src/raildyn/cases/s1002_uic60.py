@@ -119,7 +119,8 @@ def run(p, options) -> CaseResult:
         y=int(np.argmin(np.abs(y))))
     normal = v.wheel_load / np.cos(float(tables[first].angle.sel(side="left", point=0).isel(
         y=int(np.argmin(np.abs(y))))))
-    creep = _creep_curves(float(h0.a), float(h0.b), normal, v.friction, v.young, v.poisson, 41 if options.quick else 201)
+    creep = _creep_curves(float(h0.a), float(h0.b), normal, v.friction, v.young, v.poisson,
+                          41 if options.quick else 201)
     datasets["creep_curves"] = creep
     k1 = int(np.argmin(np.abs(creep.creepage.values - 2e-3)))
     summary["Fx_fastsim_at_0.2% [kN]"] = float(-1e-3 * creep.Fx_fastsim[k1])

@@ -1,7 +1,8 @@
 """Rigid bodies from parameter blocks (:class:`raildyn.params.schemas.vertical004.BodySpec`).
 
 A body block gives the mass, the centre of mass ``(e_x, e_y)`` from the geometric centre, and either the
-moments ``roll_inertia``, ``pitch_inertia`` (Jx, Jy; with an optional deviation moment ``Dxy = integral x y dm``) or a uniform box ``size``;
+moments ``roll_inertia``, ``pitch_inertia`` (Jx, Jy; with an optional deviation moment ``Dxy = integral x y dm``)
+or a uniform box ``size``;
 added masses (counterweights, payload) are combined with it by the parallel-axis theorem (seed 000, eqs. 1-5;
 seed 004, Fig. 1: counterweights placed on the plate shift the centre of mass from C to T).
 """

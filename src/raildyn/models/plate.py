@@ -54,8 +54,8 @@ class RigidPlate:
     @classmethod
     def from_params(cls, pset, name: str = "plate") -> RigidPlate:
         """A plate from a ``rigid_plate`` parameter set (:mod:`raildyn.params.schemas.vertical004`): the body
-        block (mass, Jx/Jy or box size, e_x, e_y, D_xy, added counterweights) and the supports A, B, C, ...
-        with their x, y [m], k [N/m], c [N s/m]."""
+        block (mass, roll_inertia / pitch_inertia or box size, e_x, e_y, D_xy, added counterweights) and the
+        supports A, B, C, ... with their x, y [m], k [N/m], c [N s/m]."""
         from raildyn.models.body_params import body_from_params
 
         v = getattr(pset, "values", pset)

@@ -26,10 +26,10 @@ from pydantic_core import PydanticUndefined
 
 from raildyn.params.schema import Quantity, Schema
 
-__all__ = ["Block", "Mass", "Payload", "HertzNormalContact", "RigidBody", "WheelsetInertia", "LinearStage", "SpringDamper1D", "SpringSet",
-           "Inertia", "Box", "Body", "Wheelset", "Point", "Connection", "ContactMaterial", "WheelRailProfiles",
-           "ContactBlock", "Numerics", "LeafSpringLaw", "AxleGuardLaw", "BuffersLaw", "DrawGearLaw", "CREEP_LAWS",
-           "BLOCKS"]
+__all__ = ["Block", "Mass", "Payload", "RigidBody", "WheelsetInertia", "LinearStage", "SpringDamper1D",
+           "SpringSet", "Inertia", "Box", "Body", "Wheelset", "Point", "Connection", "ContactMaterial",
+           "WheelRailProfiles", "HertzNormalContact", "ContactBlock", "Numerics", "LeafSpringLaw", "AxleGuardLaw",
+           "BuffersLaw", "DrawGearLaw", "CREEP_LAWS", "BLOCKS"]
 
 CREEP_LAWS = ("polach", "fastsim", "shen")
 

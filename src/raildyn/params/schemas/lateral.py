@@ -23,7 +23,8 @@ three ways:
 3. from neither: the Hertz ellipse of the wheel load on the profile radii (longitudinal curvature 1/r_o,
    lateral 1/rho_r - 1/rho_w), then Kalker (eq. 10).
 
-``young`` (formerly ``young_modulus``, still accepted with a DeprecationWarning) and ``poisson`` give the material (shear modulus G = E / (2 (1 + nu))).
+``young`` (formerly ``young_modulus``, still accepted with a DeprecationWarning) and ``poisson`` give the material
+(shear modulus G = E / (2 (1 + nu))).
 
 Dampers may instead be given through the damping ratios of eqs. (30)-(31) (``[damping_ratios]``); a ratio
 that is given overrides the damper it defines (``zeta_xc`` -> ``secondary.cx``, ``zeta_yc`` ->
@@ -32,7 +33,7 @@ that is given overrides the damper it defines (``zeta_xc`` -> ``secondary.cx``, 
 
 from __future__ import annotations
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from raildyn.params.schema import Quantity, Schema, register_schema
 from raildyn.params.schemas.blocks import ContactMaterial, LinearStage, RigidBody, WheelsetInertia
@@ -74,6 +75,12 @@ class Wheelset(WheelsetInertia.variant("_Wheelset", required=("yaw_inertia", "sp
     at the rolling radius ``contact.rolling_radius`` above the top of rail, the primary suspension plane."""
 
 
+def _held_by(cls, v):
+    if not v > 0:
+        raise ValueError("must be > 0 N/m: the 17-DOF model's bodies are held only by these springs")
+    return v
+
+
 class Secondary(LinearStage.variant("_Secondary", required=("cz",))):
     """The secondary suspension of one bogie (:class:`~raildyn.params.schemas.blocks.LinearStage`, values per
     element: two springs k_xc, k_yc, k_zc at +/- b_c = ``half_base``, two vertical dampers c_zc, two
@@ -84,12 +91,16 @@ class Secondary(LinearStage.variant("_Secondary", required=("cz",))):
 
     anti_roll: Quantity("N*m/rad", ge=0, doc="roll stiffness of the anti-roll bar of one bogie k_phi_c") = 0.0
 
+    _held = field_validator("ky", "kz")(_held_by)
+
 
 class Primary(LinearStage.variant("_Primary", required=("cz",))):
     """The primary suspension of one wheelset (:class:`~raildyn.params.schemas.blocks.LinearStage`, values per
     axle-box element, two per wheelset at +/- b_b = ``half_base``: k_xb, k_yb, k_zb, c_xb (or
     ``damping_ratios.zeta_xb``), c_yb (or ``damping_ratios.zeta_yb``), c_zb). Height reference: the primary
     plane is at axle height, ``bogie.cog_above_primary`` below the bogie's centre of mass."""
+
+    _held = field_validator("kx", "ky", "kz")(_held_by)
 
 
 _CHI = ("chi_x", "chi_y", "chi_s")
@@ -175,9 +186,4 @@ class BogieVehicleLateralParams(Schema):
                    if getattr(getattr(self, body), c) is None and getattr(r, z) is None]
         if missing:
             raise ValueError(f"damping not given: {', '.join(missing)}")
-        zero = [f"{st}.{k}" for st, ks in (("secondary", ("ky", "kz")), ("primary", ("kx", "ky", "kz")))
-                for k in ks if getattr(getattr(self, st), k) <= 0]
-        if zero:
-            raise ValueError(f"{', '.join(zero)} must be > 0 N/m: the 17-DOF model's bodies are held only by "
-                             "these springs")
         return self
