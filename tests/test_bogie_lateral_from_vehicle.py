@@ -143,4 +143,4 @@ def test_derived_set_has_provenance():
                                     floor_depth=H_P)
     assert p.schema == "bogie_vehicle_lateral"
     assert p.missing_provenance() == []
-    assert p.provenance["carbody.cog_height"].startswith("derived: coach003 bodies.carbody.cog z")
+    assert p.provenance["carbody.cog_above_secondary"].startswith("derived: coach003 bodies.carbody.cog z")

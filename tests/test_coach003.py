@@ -100,7 +100,7 @@ def test_preload_geometric_stiffness_is_m_g_h(coach):
     sys = coach.linear_system(30.0, contact=ec)
     i = sys.dofs.index("carbody.phi_x")
     v = params.load("dumitriu2015").values
-    h = v.carbody.cog_height
+    h = v.carbody.cog_above_secondary
     k_roll = 2 * (2 * v.secondary.kz * v.secondary.half_base**2) + 2 * 2 * v.secondary.ky * h**2
     expected = k_roll - v.carbody.mass * 9.80665 * h
     assert sys.K[i, i] == pytest.approx(expected, rel=0.01)

@@ -125,7 +125,7 @@ def test_17dof_body_sway_matches_borgeaud_with_rigid_bogies():
     b = base.values
     lo, hi = design.sway_frequencies(b.carbody.mass, np.sqrt(b.carbody.roll_inertia / b.carbody.mass),
                                      4 * b.secondary.ky, 4 * b.secondary.kz, b.secondary.half_base,
-                                     b.carbody.cog_height)
+                                     b.carbody.cog_above_secondary)
     fn = design.nosing_frequency(b.carbody.pivot_half_distance, 2 * b.secondary.ky, b.carbody.yaw_inertia)
     np.testing.assert_allclose(body, sorted([lo, fn, hi]), rtol=1e-3)
     # and the case's design figure for A2 is the same Borgeaud pair

@@ -186,6 +186,7 @@ def _renamed(raw: dict, table: str | None, old_new: dict) -> dict:
     ("twoaxle004", "wheelset", {"Jx": "roll_inertia"}),
     ("bogie004", "bogie", {"Jx": "roll_inertia", "Jy": "pitch_inertia"}),
     ("s1002_uic60", None, {"wheel": "wheel_profile", "rail": "rail_profile", "mu": "friction"}),
+    ("dumitriu2015", "carbody", {"cog_height": "cog_above_secondary"}),
 ])
 def test_deprecated_keys_load_with_a_warning_and_equal_values(name, table, old_new):
     import tomli_w

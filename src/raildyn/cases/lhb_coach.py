@@ -128,7 +128,7 @@ def arrangement_design(v, arr, lateral_base=None) -> dict:
     R = v.wheel_diameter / 2
     ky = secondary_lateral_stiffness(v, arr, m2, c2)
     i_x = np.sqrt(lat.carbody.roll_inertia / lat.carbody.mass)
-    sway = design.sway_frequencies(m2, i_x, 2 * ky, 2 * c2, v.secondary_base / 2, lat.carbody.cog_height)
+    sway = design.sway_frequencies(m2, i_x, 2 * ky, 2 * c2, v.secondary_base / 2, lat.carbody.cog_above_secondary)
     return {
         "carbody_mass [kg]": m2,
         "static_deflection_primary [m]": d1,

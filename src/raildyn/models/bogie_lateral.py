@@ -352,7 +352,7 @@ class BogieVehicleLateral:
                                             poisson=ct.poisson)
             self.semi_axes = (a, b)
         vals = _Values(
-            m_c=cb.mass, J_xc=cb.roll_inertia, J_zc=cb.yaw_inertia, h_c=cb.cog_height, h_p=cb.floor_depth,
+            m_c=cb.mass, J_xc=cb.roll_inertia, J_zc=cb.yaw_inertia, h_c=cb.cog_above_secondary, h_p=cb.floor_depth,
             a_c=cb.pivot_half_distance, m_b=bg.mass, J_xb=bg.roll_inertia, J_zb=bg.yaw_inertia,
             h_b1=bg.cog_above_primary, h_b2=bg.cog_below_secondary, a_b=bg.half_wheelbase, m_o=ws.mass,
             J_zo=ws.yaw_inertia, J_yo=ws.spin_inertia, k_xc=sec.kx, k_yc=sec.ky, k_zc=sec.kz,
@@ -670,7 +670,7 @@ def lateral_params_from_vehicle(vehicle, contact, *, floor_depth: float, wheel_l
         g [m/s^2] of the default wheel load.
 
     How the 17-DOF keys come from the file (heights above the top of rail there, relative to the suspension
-    planes in the 17-DOF schema): ``carbody.cog_height = z_carbody - z_secondary``, ``bogie.cog_above_primary =
+    planes in the 17-DOF schema): ``carbody.cog_above_secondary = z_carbody - z_secondary``, ``bogie.cog_above_primary =
     z_bogie - z_primary``, ``bogie.cog_below_secondary = z_secondary - z_bogie``; ``pivot_half_distance = |x_bogie
     - x_carbody|``, ``half_wheelbase = |x_wheelset - x_bogie|``; per-element ``kx, ky, kz, cx, cz`` of each stage
     and ``half_base = |y|`` of its elements; ``secondary.cy`` the lateral damping of the whole bogie (sum over its
@@ -800,7 +800,7 @@ def lateral_params_from_vehicle(vehicle, contact, *, floor_depth: float, wheel_l
         "carbody": {"mass": d(cb.mass, f"bodies.{cb.name}.mass"),
                     "roll_inertia": d(J_xc, f"bodies.{cb.name}.inertia (xx)"),
                     "yaw_inertia": d(J_zc, f"bodies.{cb.name}.inertia (zz)"),
-                    "cog_height": d(h_c, f"bodies.{cb.name}.cog z minus the secondary connections' z"),
+                    "cog_above_secondary": d(h_c, f"bodies.{cb.name}.cog z minus the secondary connections' z"),
                     "floor_depth": {"value": float(floor_depth), "source": "user: floor_depth argument"},
                     "pivot_half_distance": d(a_c, "bogie cog x from the carbody cog x")},
         "bogie": {"mass": d(m_b, "bogie bodies' mass"), "roll_inertia": d(J_xb, "bogie bodies' inertia (xx)"),

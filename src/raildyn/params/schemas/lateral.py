@@ -44,12 +44,15 @@ __all__ = ["BogieVehicleLateralParams"]
 class Carbody(RigidBody.variant("_Carbody", required=("roll_inertia", "yaw_inertia"),
                                 informational=("pitch_inertia",))):
     """The carbody (:class:`~raildyn.params.schemas.blocks.RigidBody`: mass m_c, J_xc, J_zc; no pitch in the
-    lateral model). Height reference: ``cog_height`` is measured from the **secondary suspension plane** up
-    (not from the top of rail; the vehicle schema's ``cog`` is above the top of rail: secondary plane height +
-    cog_height), ``floor_depth`` from the centre of mass down."""
+    lateral model). Height reference: ``cog_above_secondary`` is measured from the **secondary suspension
+    plane** up (not from the top of rail; the vehicle schema's ``cog`` is above the top of rail: secondary plane
+    height + cog_above_secondary), ``floor_depth`` from the centre of mass down. ``cog_height``, the key's old
+    name, is still read (DeprecationWarning): other schemas' ``cog_height`` is above the top of rail."""
 
-    cog_height: Quantity("m", ge=0, doc="height h_c of the carbody centre of mass above the secondary "
-                                        "suspension plane")
+    RENAMED = {"cog_height": "cog_above_secondary"}
+
+    cog_above_secondary: Quantity("m", ge=0, doc="height h_c of the carbody centre of mass above the secondary "
+                                                 "suspension plane")
     floor_depth: Quantity("m", doc="distance h_p from the carbody centre of mass down to the floor (seed 003, "
                                    "eqs. 20-21; negative if the floor is above the centre of mass)")
     pivot_half_distance: Quantity("m", gt=0, doc="half the bogie pivot distance a_c (2a_c in the seed)")
@@ -87,7 +90,7 @@ class Secondary(LinearStage.variant("_Secondary", required=("cz",))):
     longitudinal (anti-yaw) dampers c_xc (or ``damping_ratios.zeta_xc``)), with the lateral damping ``cy`` =
     c_yc of the **whole bogie** (one damper in the seed; or ``damping_ratios.zeta_yc``) and an anti-roll bar.
     Height reference: the secondary plane lies ``bogie.cog_below_secondary`` above the bogie's centre of mass and
-    ``carbody.cog_height`` below the carbody's."""
+    ``carbody.cog_above_secondary`` below the carbody's."""
 
     anti_roll: Quantity("N*m/rad", ge=0, doc="roll stiffness of the anti-roll bar of one bogie k_phi_c") = 0.0
 
