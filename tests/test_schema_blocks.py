@@ -18,8 +18,9 @@ schema cannot re-declare ``mass``, ``roll_inertia``, ``kx``, ``young`` ... with 
 may only choose which of a block's fields it requires (``Block.variant``).
 
 What the rule does not see: a body or stage whose keys avoid all those names (e.g. lhb_coach's top-level design
-data ``bogie_mass``, ``specific_deflection``: seed 001's data from which its case derives the stages; its
-bodies are its ``[lateral]`` block, a bogie_vehicle_lateral set).
+data ``unsprung_mass``, ``arrangements.specific_deflection``: seed 001's data from which its case derives the
+stages; its bogie is a ``RigidBody`` block, its lateral bodies its ``[lateral]`` block, a bogie_vehicle_lateral
+set).
 """
 
 from __future__ import annotations
@@ -202,6 +203,24 @@ def test_deprecated_keys_load_with_a_warning_and_equal_values(name, table, old_n
     for o, n in old_new.items():
         with pytest.warns(DeprecationWarning):
             assert getattr(node, o) == getattr(node, n)
+
+
+def test_flat_bogie_keys_of_lhb_coach_are_deprecated_aliases():
+    import tomli_w
+
+    p = params.load("lhb_coach")
+    raw = p.to_dict()
+    bogie = raw.pop("bogie")
+    raw.update(bogie_mass=bogie["mass"], bogie_roll_inertia=bogie["roll_inertia"],
+               bogie_pitch_inertia=bogie["pitch_inertia"])
+    with pytest.warns(DeprecationWarning, match="'bogie_mass'"):
+        old = params.loads(tomli_w.dumps(raw), source="old.toml")
+    assert old.values == p.values
+    with pytest.warns(DeprecationWarning):
+        assert old.values.bogie_pitch_inertia == p.values.bogie.pitch_inertia == 1900.0
+    raw["bogie"] = {"mass": "3 t"}
+    with pytest.raises(params.ParameterError, match="both given"):
+        params.loads(tomli_w.dumps(raw), source="both.toml")
 
 
 def test_young_modulus_of_the_lateral_contact_is_a_deprecated_alias():

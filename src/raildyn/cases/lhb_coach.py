@@ -113,15 +113,15 @@ def arrangement_design(v, arr, lateral_base=None) -> dict:
     frequencies (eqs. 4-9).
     """
     lat = (lateral_base or _lateral_base(v)).values
-    m2 = arr.coach_mass - 2 * (v.bogie_mass + v.unsprung_mass)
+    m2 = arr.coach_mass - 2 * (v.bogie.mass + v.unsprung_mass)
     W = arr.coach_mass * G0
     d1, d2 = design.split_deflection(arr.specific_deflection * W, arr.primary_share)
     c2 = design.stiffness_from_deflection(m2 * G0 / 2, d2)
-    c1 = design.stiffness_from_deflection((m2 / 2 + v.bogie_mass) * G0, d1)
+    c1 = design.stiffness_from_deflection((m2 / 2 + v.bogie.mass) * G0, d1)
     J = m2 * (v.body_length**2 + v.body_height**2) / 12
     a = v.bogie_distance / 2
-    fb = design.bounce_frequencies(m2, v.bogie_mass, c1, c2)
-    fp = design.pitch_frequencies(J, v.bogie_mass, c1, c2, a)
+    fb = design.bounce_frequencies(m2, v.bogie.mass, c1, c2)
+    fp = design.pitch_frequencies(J, v.bogie.mass, c1, c2, a)
     ca, cb = design.roll_stiffness(c1, v.primary_base), design.roll_stiffness(c2, v.secondary_base)
     ct = design.series_roll_stiffness(ca, cb)
     beta = design.roll_angle(0.1 * m2 * G0, ROLL_HEIGHT, ct, m2 * G0)
@@ -162,7 +162,7 @@ def vehicle(v, arr, dz: dict) -> BogieVehicleVertical:
     """The 9-DOF vertical model of one arrangement (damping from the assumed damping ratios)."""
     m2 = dz["carbody_mass [kg]"]
     c1, c2 = dz["primary_stiffness_per_bogie [N/m]"], dz["secondary_stiffness_per_bogie [N/m]"]
-    p1 = design.damping_for_ratio(v.primary_damping_ratio, v.bogie_mass, c1)
+    p1 = design.damping_for_ratio(v.primary_damping_ratio, v.bogie.mass, c1)
     p2 = design.damping_for_ratio(v.secondary_damping_ratio, m2 / 2, c2)
     hw, h1, h2 = v.wheelbase / 2, v.primary_base / 2, v.secondary_base / 2
     prim, sec = [], []
@@ -173,8 +173,8 @@ def vehicle(v, arr, dz: dict) -> BogieVehicleVertical:
         for sy, side in ((h2, "L"), (-h2, "R")):
             sec.append(BogieSpring(f"s{b}{side}", b, 0.0, sy, c2 / 2, p2 / 2))
     body = RigidBody.box(m2, (v.body_length, v.body_width, v.body_height))
-    return BogieVehicleVertical(body, bogie_mass=v.bogie_mass, bogie_Jx=v.bogie_roll_inertia,
-                                bogie_Jy=v.bogie_pitch_inertia, bogie_distance=v.bogie_distance,
+    return BogieVehicleVertical(body, bogie_mass=v.bogie.mass, bogie_Jx=v.bogie.roll_inertia,
+                                bogie_Jy=v.bogie.pitch_inertia, bogie_distance=v.bogie_distance,
                                 primary=prim, secondary=sec)
 
 
@@ -203,9 +203,9 @@ def lateral_params(v, arr, dz: dict, base=None):
         "carbody.roll_inertia": m2 * i_x2,
         "carbody.yaw_inertia": m2 * (v.body_length**2 + v.body_width**2) / 12,
         "carbody.pivot_half_distance": v.bogie_distance / 2,
-        "bogie.mass": v.bogie_mass,
-        "bogie.roll_inertia": v.bogie_roll_inertia,
-        "bogie.yaw_inertia": v.bogie_roll_inertia + v.bogie_pitch_inertia,
+        "bogie.mass": v.bogie.mass,
+        "bogie.roll_inertia": v.bogie.roll_inertia,
+        "bogie.yaw_inertia": v.bogie.roll_inertia + v.bogie.pitch_inertia,
         "bogie.half_wheelbase": v.wheelbase / 2,
         "wheelset.mass": v.unsprung_mass / 2,
         "secondary.ky": dz["secondary_lateral_stiffness_per_bogie [N/m]"] / 2,
@@ -213,7 +213,7 @@ def lateral_params(v, arr, dz: dict, base=None):
         "secondary.cz": design.damping_for_ratio(v.secondary_damping_ratio, m2 / 2, c2) / 2,
         "secondary.half_base": v.secondary_base / 2,
         "primary.kz": c1 / 4,
-        "primary.cz": design.damping_for_ratio(v.primary_damping_ratio, v.bogie_mass, c1) / 4,
+        "primary.cz": design.damping_for_ratio(v.primary_damping_ratio, v.bogie.mass, c1) / 4,
         "primary.half_base": v.primary_base / 2,
         "contact.rolling_radius": v.wheel_diameter / 2,
         "contact.contact_half_distance": v.half_gauge,

@@ -49,12 +49,16 @@ class Block(Schema):
         for old, new in cls.RENAMED.items():
             if old not in data:
                 continue
-            if new in data:
+            head, _, tail = new.partition(".")  # a dotted new name moves a flat key into a sub-table
+            node = data
+            if tail:
+                node = data[head] = dict(data[head]) if isinstance(data.get(head), dict) else {}
+            if (tail or head) in node:
                 raise ValueError(f"key '{old}' and key '{new}' both given: '{old}' is the deprecated name of "
                                  f"'{new}'; give '{new}' only")
             warnings.warn(f"parameter key '{old}' ({cls.__name__}) is deprecated: it is now '{new}' (same value, "
                           f"same unit); rename it in the file", DeprecationWarning, stacklevel=2)
-            data[new] = data.pop(old)
+            node[tail or head] = data.pop(old)
         return data
 
     def __getattr__(self, item):
@@ -62,7 +66,10 @@ class Block(Schema):
         if new is not None:
             warnings.warn(f"{type(self).__name__}.{item} is deprecated: use .{new}", DeprecationWarning,
                           stacklevel=2)
-            return getattr(self, new)
+            obj = self
+            for part in new.split("."):
+                obj = getattr(obj, part)
+            return obj
         return super().__getattr__(item)
 
     @classmethod

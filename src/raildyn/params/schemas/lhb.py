@@ -24,6 +24,7 @@ from typing import ClassVar, Literal
 from pydantic import Field, PrivateAttr
 
 from raildyn.params.schema import Quantity, Schema, register_schema
+from raildyn.params.schemas.blocks import Block, RigidBody
 from raildyn.params.schemas.lateral import BogieVehicleLateralParams
 
 __all__ = ["LHBArrangement", "LHBCoachParams"]
@@ -41,19 +42,28 @@ class LHBArrangement(Schema):
                                                            "simulated: 'short' or 'long'")
 
 
+class LHBBogie(RigidBody.variant("_LHBBogie", required=("roll_inertia", "pitch_inertia"),
+                                 informational=("yaw_inertia",))):
+    """The sprung part of one bogie (frame and bolster) on the primary springs, for the vertical model
+    (:class:`~raildyn.params.schemas.blocks.RigidBody`: mass, roll and pitch inertia about its centre of mass).
+    No height (vertical model); the lateral model's bogie, with its heights, is ``[lateral.bogie]``."""
+
+
 @register_schema("lhb_coach")
-class LHBCoachParams(Schema):
+class LHBCoachParams(Block):
     """Coach, bogie and track data of seed 001's LHB trials, with the coach's lateral (17-DOF) set as a part."""
+
+    #: the bogie's flat keys of earlier versions, read with a DeprecationWarning
+    RENAMED = {"bogie_mass": "bogie.mass", "bogie_roll_inertia": "bogie.roll_inertia",
+               "bogie_pitch_inertia": "bogie.pitch_inertia"}
 
     #: sub-tables that are parameter sets of their own schema (ParameterSet.part)
     PARTS: ClassVar[dict] = {"lateral": "bogie_vehicle_lateral"}
     _parts: dict = PrivateAttr(default_factory=dict)
 
     arrangements: list[LHBArrangement] = Field(min_length=1)
-    bogie_mass: Quantity("kg", gt=0, doc="sprung mass of one bogie (frame and bolster) on the primary springs")
+    bogie: LHBBogie
     unsprung_mass: Quantity("kg", ge=0, doc="wheelsets and axle boxes of one bogie")
-    bogie_pitch_inertia: Quantity("kg*m**2", gt=0, doc="pitch inertia of one bogie frame")
-    bogie_roll_inertia: Quantity("kg*m**2", gt=0, doc="roll inertia of one bogie frame")
     body_length: Quantity("m", gt=0, doc="carbody length (pitch and roll inertia as a uniform box)")
     body_width: Quantity("m", gt=0, doc="carbody width")
     body_height: Quantity("m", gt=0, doc="carbody height")
