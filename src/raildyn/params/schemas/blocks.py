@@ -95,7 +95,7 @@ class Block(Schema):
 
 
 # ---------------------------------------------------------------------------------------------- bodies
-#: the quantities of a rigid body, declared once (used by the blocks below and by :class:`Inertia`)
+#: the moments of inertia of a rigid body, declared once (used by RigidBody and WheelsetInertia)
 ROLL = Quantity("kg*m**2", gt=0, doc="moment of inertia about the longitudinal axis x through the centre of mass "
                 "(roll)")
 PITCH = Quantity("kg*m**2", gt=0, doc="moment of inertia about the lateral axis y through the centre of mass "
