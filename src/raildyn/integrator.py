@@ -64,6 +64,7 @@ def dopri5_chunk(rhs, args, t0, dt_out, rtol, atol, hmax, A, B, C, E, out_t, out
     right-hand side refused, or the accepted state that diverged), at time ``ctl[3]``."""
     n = x.shape[0]
     xs = np.zeros(n)
+    ev = np.zeros(n)  # the error estimate sum_m E[m] k[m]
     t = ctl[0]
     h = ctl[1]
     fac_old = ctl[2]
@@ -83,11 +84,15 @@ def dopri5_chunk(rhs, args, t0, dt_out, rtol, atol, hmax, A, B, C, E, out_t, out
         bad = 0
         tbad = t
         for j in range(1, 7):
+            # xs = x + hh sum_m A[j, m] k[m], one contiguous pass per stage (vectorised; zero entries skipped)
             for i in range(n):
-                acc = 0.0
-                for m in range(j):
-                    acc += A[j, m] * k[m, i]
-                xs[i] = x[i] + hh * acc
+                xs[i] = x[i]
+            for m in range(j):
+                a = hh * A[j, m]
+                if a != 0.0:
+                    km = k[m]
+                    for i in range(n):
+                        xs[i] += a * km[i]
             stj = rhs(t + C[j] * hh, xs, args, k[j], d)
             nfev += 1
             if stj != 0:
@@ -105,13 +110,18 @@ def dopri5_chunk(rhs, args, t0, dt_out, rtol, atol, hmax, A, B, C, E, out_t, out
             nrej += 1
             continue
         # xs holds the 5th-order solution (FSAL: stage 7 evaluated at it)
+        for i in range(n):
+            ev[i] = 0.0
+        for m in range(7):
+            em = E[m]
+            if em != 0.0:
+                km = k[m]
+                for i in range(n):
+                    ev[i] += em * km[i]
         err = 0.0
         for i in range(n):
-            e = 0.0
-            for m in range(7):
-                e += E[m] * k[m, i]
             sc = atol[i] + rtol * max(abs(x[i]), abs(xs[i]))
-            r = hh * e / sc
+            r = hh * ev[i] / sc
             err += r * r
         err = math.sqrt(err / n)
         if not math.isfinite(err):

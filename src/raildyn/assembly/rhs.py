@@ -55,7 +55,7 @@ from raildyn.elements.friction_wedge import wedge_force, wedge_stick_rate
 from raildyn.elements.leaf_spring import leaf_spring_rate
 from raildyn.elements.uic_link import friction_rate
 from raildyn.jit import njit
-from raildyn.track.kernels import frame_at, interp_track, speed_at
+from raildyn.track.kernels import frame_at, irregularity_at, speed_at
 
 __all__ = ["rhs", "COORDS", "ELEMENT_TYPES"]
 
@@ -165,16 +165,6 @@ def _apply_moment(GF, B, b, mx, my, mz):
 
 
 @njit
-def _vec(fx, fy, fz, axis, f):
-    """Put the scalar force ``f`` on ``axis`` (0, 1, 2) into a force vector."""
-    if axis == 0:
-        return f, fy, fz
-    if axis == 1:
-        return fx, f, fz
-    return fx, fy, f
-
-
-@njit
 def _curve_velocity(EP, p, n, F):
     """Damper velocity [m/s] at the force F [N] from a monotonic force-velocity curve (v at EP[p:p+n], F at
     EP[p+n:p+2n]) by linear interpolation, extrapolated with the end slopes."""
@@ -249,7 +239,8 @@ def rhs(t, x, args, dx, diag):
             _point(x, npos, B, bb, EG[e, G_XB], EG[e, G_YB], EG[e, G_ZB], fr[bb], s + B[bb, B_X], frr, sr, V, PB[pr])
         else:
             _anchor(EG[e, G_XB], EG[e, G_YB], EG[e, G_ZB], frr, PB[pr])
-    # elements
+    # elements: each adds its force (axis 0-2) or moment (axis 3-5) to its pair's sum, applied once per pair below
+    PF = np.zeros((npair, 6))
     eps = GL[GL_EPS]
     bwn = GL[GL_BWN]
     sbase = 2 * npos
@@ -261,9 +252,9 @@ def rhs(t, x, args, dx, diag):
         p = EI[e, E_PAR]
         st = sbase + EI[e, E_STATE]
         dg = EI[e, E_DIAG]
-        xa, ya, za = EG[e, G_XA], EG[e, G_YA], EG[e, G_ZA]
-        xb, yb, zb = EG[e, G_XB], EG[e, G_YB], EG[e, G_ZB]
         if typ == T_BUFFERS or typ == T_DRAW:
+            xa, za = EG[e, G_XA], EG[e, G_ZA]
+            xb, zb = EG[e, G_XB], EG[e, G_ZB]
             sa = s + B[a, B_X]
             sr = sa + xa
             frame_at(T, s0, dsT, sr, V, Vdot, cant_acc, frr)
@@ -322,15 +313,21 @@ def rhs(t, x, args, dx, diag):
                 f = wedge_force(d, vd, EP[p], EP[p + 1], EP[p + 2], EP[p + 3])
         diag[dg] = d
         diag[dg + 1] = f
-        if axis < 3:
-            fx, fy, fz = _vec(0.0, 0.0, 0.0, axis, f)
-            _apply_rotated(GF, B, a, xa, ya, za, x[5 * a + 2], x[5 * a + 3] * (1.0 - B[a, B_WS]), x[5 * a + 4],
-                           fx, fy, fz)
+        PF[EI[e, E_PAIR], axis] += f
+    # the forces of each pair on its two ends (the elements of a pair share bodies, points and frame)
+    for pr in range(npair):
+        e = PI[pr]
+        a = EI[e, E_A]
+        bb = EI[e, E_B]
+        fx, fy, fz = PF[pr, 0], PF[pr, 1], PF[pr, 2]
+        if fx != 0.0 or fy != 0.0 or fz != 0.0:
+            _apply_rotated(GF, B, a, EG[e, G_XA], EG[e, G_YA], EG[e, G_ZA], x[5 * a + 2],
+                           x[5 * a + 3] * (1.0 - B[a, B_WS]), x[5 * a + 4], fx, fy, fz)
             if bb >= 0:
-                _apply_rotated(GF, B, bb, xb, yb, zb, x[5 * bb + 2], x[5 * bb + 3] * (1.0 - B[bb, B_WS]),
-                               x[5 * bb + 4], -fx, -fy, -fz)
-        else:
-            mx, my, mz = _vec(0.0, 0.0, 0.0, axis - 3, f)
+                _apply_rotated(GF, B, bb, EG[e, G_XB], EG[e, G_YB], EG[e, G_ZB], x[5 * bb + 2],
+                               x[5 * bb + 3] * (1.0 - B[bb, B_WS]), x[5 * bb + 4], -fx, -fy, -fz)
+        mx, my, mz = PF[pr, 3], PF[pr, 4], PF[pr, 5]
+        if mx != 0.0 or my != 0.0 or mz != 0.0:
             _apply_moment(GF, B, a, mx, my, mz)
             _apply_moment(GF, B, bb, -mx, -my, -mz)
     # wheel-rail contact
@@ -342,14 +339,12 @@ def rhs(t, x, args, dx, diag):
         q = 5 * b
         v = npos + 5 * b
         si = s + B[b, B_X]
-        yal = interp_track(T, s0, dsT, si, 4)
-        zal = interp_track(T, s0, dsT, si, 5)
-        cl = interp_track(T, s0, dsT, si, 6)
-        dyal = V * (interp_track(T, s0, dsT, si + 0.5 * dsT, 4) - interp_track(T, s0, dsT, si - 0.5 * dsT, 4)) / dsT
-        # rates of the vertical level and the cross level under the wheelset (the contact sees motions relative
-        # to the rails: the normal damping and the contact-point velocities)
-        dzal = V * (interp_track(T, s0, dsT, si + 0.5 * dsT, 5) - interp_track(T, s0, dsT, si - 0.5 * dsT, 5)) / dsT
-        dcl = V * (interp_track(T, s0, dsT, si + 0.5 * dsT, 6) - interp_track(T, s0, dsT, si - 0.5 * dsT, 6)) / dsT
+        # the irregularities under the wheelset and their rates (the contact sees motions relative to the rails:
+        # the normal damping and the contact-point velocities)
+        yal, zal, cl, dyal, dzal, dcl = irregularity_at(T, s0, dsT, si)
+        dyal *= V
+        dzal *= V
+        dcl *= V
         Fl, Fu, Mx, My, Mz, stc = wheelset_contact(WC[w], G[ti], K[ti], y0g, dyg, x[q] - yal, x[q + 1] - zal,
                                                    x[q + 2] - cl, x[v] - dyal, x[v + 1] - dzal, x[v + 4], x[v + 3],
                                                    x[v + 2] - dcl, x[q + 4], V, Vc, fr[b, 0], diag, WI[w, W_DIAG],
