@@ -79,11 +79,6 @@ def test_track_inputs_reject_a_perturbation_reaching_the_next_wheelset(coach):
         track_inputs(coach, 40.0, "gauge")
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "raildyn/assembly/rhs.py passes the wheelset's yaw relative to the track centre line to wheelset_contact "
-    "together with its lateral velocity relative to the rails (x[v] - dyal): the lateral creepage is "
-    "((y' - zeta') + r rho')/V - psi, a spurious 2 f22 dzeta/ds on a wheelset that rolls along the rails. "
-    "Passing x[q + 4] - dzeta/ds (the yaw relative to the rails) makes this pass; see the coach003-nonlinear docs."))
 def test_rolling_along_skewed_rails_gives_the_forces_of_straight_rails(coach):
     # rails laid straight at the angle eps to the centre line (alignment zeta = eps s) and the coach rolling
     # along them (every body at y = eps x_b, yawed by eps, moving laterally at V eps): a rigid motion of the
@@ -163,10 +158,6 @@ def test_centre_at_200kmh_is_linear_at_a_twentieth_of_the_amplitude(coach):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason=(
-    "the issue's 10 % against the 17-DOF random response fails by the nonlinear right-hand side's alignment "
-    "kinematics (test_rolling_along_skewed_rails_gives_the_forces_of_straight_rails): nonlinear / 17-DOF 0.87-0.93 "
-    "now; with the yaw relative to the rails passed to the contact 0.945-1.026 (docs)"))
 def test_nonlinear_ride_within_10_percent_of_the_17dof_random_response(long_ride):
     # issue 13: within 10 % where the contact stays on the tread (seed 003's printed alignment creep)
     ds = long_ride

@@ -341,13 +341,18 @@ def rhs(t, x, args, dx, diag):
         si = s + B[b, B_X]
         # the irregularities under the wheelset and their rates (the contact sees motions relative to the rails:
         # the normal damping and the contact-point velocities)
+        # the wheelset's yaw is taken relative to the rails too (psi - d(alignment)/ds), with its lateral velocity
+        # relative to them: the lateral creepage (y' - V psi) / V of a wheelset on stationary rails is then the
+        # same in both (a wheelset rolling straight along skewed rails feels no lateral creep force; seed 003
+        # eq. 7 as printed)
         yal, zal, cl, dyal, dzal, dcl = irregularity_at(T, s0, dsT, si)
+        psi_al = dyal
         dyal *= V
         dzal *= V
         dcl *= V
         Fl, Fu, Mx, My, Mz, stc = wheelset_contact(WC[w], G[ti], K[ti], y0g, dyg, x[q] - yal, x[q + 1] - zal,
                                                    x[q + 2] - cl, x[v] - dyal, x[v + 1] - dzal, x[v + 4], x[v + 3],
-                                                   x[v + 2] - dcl, x[q + 4], V, Vc, fr[b, 0], diag, WI[w, W_DIAG],
+                                                   x[v + 2] - dcl, x[q + 4] - psi_al, V, Vc, fr[b, 0], diag, WI[w, W_DIAG],
                                                    cbuf)
         if stc != 0 and status == 0:
             status = 1000 + w
