@@ -4,7 +4,7 @@
    the assembly (``FreightWagon``, a preset of it) and with the hand-coded model it replaced, loaded at
    benchmark time from git history (``git show 035b197:src/raildyn/models/freight_wagon.py`` and its
    ``simulate.py``, into a temporary directory, never committed): ratio new / old. Target >= 0.8.
-2. A four-wheelset vehicle (the bundled ``bogie_coach``: carbody, two bogies, four wheelsets) with Polach creep,
+2. A four-wheelset vehicle (the bundled ``coach003``, the seed 003 coach: carbody, two bogies, four wheelsets) with Polach creep,
    R = 600 m curve entry at 30 m/s, 20 s, on one core. Target >= 10x real time.
 
 Compilation is excluded by a warm-up run of each; the two two-axle models are timed in turn (best of three each).
@@ -78,7 +78,7 @@ def main() -> dict:
         (new, new_cpu, st_new), (old, old_cpu, st_old) = _interleaved(
             [(simulate, FreightWagon("hbbills311"), lay, 15.0, 20.0),
              (sim_old.simulate, fw_old.FreightWagon("hbbills311"), lay, 15.0, 20.0)], repeats=3)
-    coach = assemble("bogie_coach")
+    coach = assemble("coach003")
     lay4 = TrackLayout.curve_entry(600.0, 0.10, tangent=50.0, transition=60.0, curve=800.0)
     four, four_cpu, st4 = _rtf(simulate, coach, lay4, 30.0, 20.0)
     return {"two_axle_assembled_realtime_factor": new, "two_axle_hand_coded_realtime_factor": old,
