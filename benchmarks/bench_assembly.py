@@ -4,8 +4,8 @@
    the assembly (``FreightWagon``, a preset of it) and with the hand-coded model it replaced, loaded at
    benchmark time from git history (``git show 035b197:src/raildyn/models/freight_wagon.py`` and its
    ``simulate.py``, into a temporary directory, never committed): ratio new / old. Target >= 0.8.
-2. A four-wheelset vehicle (the bundled ``coach003``, the seed 003 coach: carbody, two bogies, four wheelsets) with Polach creep,
-   R = 600 m curve entry at 30 m/s, 20 s, on one core. Target >= 10x real time.
+2. A four-wheelset vehicle (the bundled ``coach003``, the seed 003 coach: carbody, two bogies, four wheelsets)
+   with Polach creep, R = 600 m curve entry at 30 m/s, 20 s, on one core. Target >= 10x real time.
 
 Compilation is excluded by a warm-up run of each; the two two-axle models are timed in turn (best of three each).
 Each factor is given twice: simulated time over wall-clock time

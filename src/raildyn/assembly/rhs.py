@@ -352,8 +352,8 @@ def rhs(t, x, args, dx, diag):
         dcl *= V
         Fl, Fu, Mx, My, Mz, stc = wheelset_contact(WC[w], G[ti], K[ti], y0g, dyg, x[q] - yal, x[q + 1] - zal,
                                                    x[q + 2] - cl, x[v] - dyal, x[v + 1] - dzal, x[v + 4], x[v + 3],
-                                                   x[v + 2] - dcl, x[q + 4] - psi_al, V, Vc, fr[b, 0], diag, WI[w, W_DIAG],
-                                                   cbuf)
+                                                   x[v + 2] - dcl, x[q + 4] - psi_al, V, Vc, fr[b, 0], diag,
+                                                   WI[w, W_DIAG], cbuf)
         if stc != 0 and status == 0:
             status = 1000 + w
         GF[b, 0] += Fl
