@@ -312,8 +312,11 @@ class AssembledVehicle:
                 add(c, "", "draw_gear", 0, [*c.k, c.r0, c.r1], frame=1)
             elif t == "friction_wedge":
                 stick = c.k_stick is not None and c.k_stick > 0
-                e = add(c, "", "friction_wedge", _AXIS[c.axis], [c.k, 0.0, c.mu, c.v_eps, c.k_stick or 0.0],
-                        1 if stick else 0, state_names=("T",) if stick else (), scale=1.0)
+                # [k, F0 (statics), mu, v_eps, k_stick, lift_off, lift_off_eps, delta (statics)]
+                e = add(c, "", "friction_wedge", _AXIS[c.axis], [c.k, 0.0, c.mu, c.v_eps, c.k_stick or 0.0,
+                                                                 1.0 if c.lift_off else 0.0, c.lift_off_eps, 0.0],
+                        1 if stick else 0, state_names=(("T_ratio" if c.lift_off else "T"),) if stick else (),
+                        scale=1.0)
                 if c.axis == "z":
                     self._vertical.append((e, c.k))
                 self._holding.append((e, c.k))
@@ -446,6 +449,16 @@ class AssembledVehicle:
                 p[6] = LeafSpring(*p[:6]).static_compression(f) if f > 0 else f / p[0]
             elif kind == "friction_wedge":
                 p[1] = f
+                if p[5] > 0:  # lift-off: the static preload must compress the spring set
+                    if not f > 30.0 * p[6] * p[0]:
+                        from raildyn.params import ParameterError
+
+                        raise ParameterError(src, [
+                            f"connections: friction_wedge {self.element_names[e]!r} has lift_off = true but its "
+                            f"static deflection is {f / p[0] * 1e3:.4g} mm (static force {f:.4g} N): a spring set "
+                            f"that carries compression only needs a static deflection above 30 lift_off_eps "
+                            f"({30 * p[6] * 1e3:.4g} mm); set lift_off = false or a smaller lift_off_eps"])
+                    p[7] = p[2] * f / p[4] if p[4] > 0 else 0.0  # pre-sliding displacement mu F0 / k_stick
         for e, c in self._pending_links:
             ref = self.EI[e, R.E_REF]
             self._par[e][3] = self.static_element_force[ref]
@@ -609,7 +622,8 @@ class AssembledVehicle:
             kind = self.element_kinds[e]
             nst = {"damper_series": 1, "leaf_spring": 1, "buffers": 2}.get(kind, 0) + self._wedge_states(e)
             if kind == "friction_wedge" and nst:
-                sc[k] = 10.0 * max(self._par[e][2] * abs(self.static_element_force[e]), 1.0)
+                sc[k] = 10.0 if self._par[e][5] > 0 else 10.0 * max(
+                    self._par[e][2] * abs(self.static_element_force[e]), 1.0)  # lift-off: z = T / (mu F_s)
             if kind == "uic_link":
                 nst = int(self._par[e][5])
                 ref = self.EI[e, R.E_REF]
@@ -660,6 +674,8 @@ class AssembledVehicle:
                 units.append(base + ("/s" if last.endswith(":vel") else ""))
             elif last in ("F", "T") or (last.startswith("T") and last[1:].isdigit()):
                 units.append("N")
+            elif last == "T_ratio":  # a lift-off wedge's friction force over its threshold mu F_s
+                units.append("1")
             else:
                 units.append("m")
         return units

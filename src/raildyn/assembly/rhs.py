@@ -51,7 +51,13 @@ import numpy as np
 from raildyn.contact.wheelset_contact import wheelset_contact
 from raildyn.elements.axle_guard import dead_band_force
 from raildyn.elements.buffers import buffer_state_rate, polynomial_force, smoothed_coulomb
-from raildyn.elements.friction_wedge import wedge_force, wedge_stick_rate
+from raildyn.elements.friction_wedge import (
+    lift_off_stick_rate,
+    lift_off_wedge_force,
+    unilateral_spring_force,
+    wedge_force,
+    wedge_stick_rate,
+)
 from raildyn.elements.leaf_spring import leaf_spring_rate
 from raildyn.elements.uic_link import friction_rate
 from raildyn.jit import njit
@@ -314,7 +320,15 @@ def rhs(t, x, args, dx, diag):
             if EP[p + 1] > 0.0:
                 f += dead_band_force(d, EP[p + 1] * Nl, EP[p + 2], eps)
         elif typ == T_WEDGE:
-            if EP[p + 4] > 0.0:  # stick stiffness: the friction force is the element's state
+            if EP[p + 5] > 0.0:  # lift-off: compression only, friction ~ F_s (state z = T / (mu F_s))
+                fs = unilateral_spring_force(d, EP[p], EP[p + 1], EP[p + 6])
+                stick = EP[p + 4] > 0.0
+                z = 0.0
+                if stick:
+                    z = x[st]
+                    dx[st] = lift_off_stick_rate(z, vd, EP[p + 7], bwn)
+                f = lift_off_wedge_force(fs, vd, z, EP[p + 2], EP[p + 3], stick)
+            elif EP[p + 4] > 0.0:  # stick stiffness: the friction force is the element's state
                 fs = EP[p + 1] - EP[p] * d
                 dx[st] = wedge_stick_rate(x[st], vd, EP[p + 4], fs, EP[p + 2], bwn)
                 f = fs + x[st]

@@ -41,7 +41,7 @@ def wedges_as_dampers(description, damping: float, *, source: str | None = None)
         cc = [dict(zero_c) for _ in range(3)]
         k[j] = c["k"]
         cc[j] = {"value": f"{float(damping)!r} N*s/m", "source": src}
-        for key in ("axis", "mu", "v_eps", "k_stick"):
+        for key in ("axis", "mu", "v_eps", "k_stick", "lift_off", "lift_off_eps"):
             c.pop(key, None)
         c["type"] = "spring_damper"
         c["k"], c["c"] = k, cc

@@ -160,6 +160,19 @@ class FrictionWedge(_Conn):
     k_stick: Quantity("N/m", ge=0, doc="stick stiffness: > 0 makes the friction force a state, a Jenkins "
                       "element (stiffness k_stick in series with a slider of threshold mu |F_spring|, "
                       "Bouc-Wen law) instead of the tanh law; 0: tanh law") = 0.0
+    lift_off: bool = Field(False, description="true: the spring set carries compression only (the bolster lifts "
+                           "off its springs when the deflection exceeds the static deflection F0 / k; spring force "
+                           "and friction then zero), softplus-smoothed over lift_off_eps; false: a linear spring "
+                           "that can pull (elements/friction_wedge.py)")
+    lift_off_eps: Quantity("m", ge=0, doc="numerics: smoothing length of the lift-off ramp (softplus; the force at "
+                           "zero compression is k lift_off_eps ln 2; 0: the ideal ramp)") = 5e-4
+
+    @model_validator(mode="after")
+    def _lift_off_vertical(self):
+        if self.lift_off and self.axis != "z":
+            raise ValueError(f"lift_off = true needs axis = 'z' (a spring set under its load, whose static "
+                             f"preload comes from the vertical statics), got axis = {self.axis!r}")
+        return self
 
 
 Connection = Annotated[SpringDamper | Damper | BumpStop | Friction | LeafSpring | UICLink | AxleGuard | Buffers
