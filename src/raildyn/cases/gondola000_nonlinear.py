@@ -22,9 +22,19 @@ What it computes
 - **Dynamic wheel loads** over ORE B176 irregularities (low level: vertical, cross level, alignment) on tangent
   track and through a curve (R = 600 m, cant 100 mm), assessed with :func:`raildyn.assessment.assess`.
 
-Options: ``quick`` (one frequency, short runs); ``extra``: ``full`` (True: the full grid, 10 frequencies x 4
-amplitudes, about 10-15 min on one core; ``examples/sweeps/gondola000-nonlinear.toml`` spreads it),
-``frequencies`` [Hz] and ``amplitudes`` [mm] (lists, override the grid), ``speed_kmh`` (60).
+- **Lift-off of the spring sets** (``lift_off = true`` on the vehicle file's wedges: the spring sets carry
+  compression only): at large inputs near the bounce resonance the wedge friction cannot bound the response
+  (``A_unbounded``, Den Hartog's bound for Coulomb friction), the bolsters lift off their springs and the
+  response is bounded by the loss of contact. Where the front-left spring set's deflection swings by more than
+  half its static deflection, one more run gives the loss of contact (``summary["lift_off"]["points"]``:
+  fraction of time each spring set is unloaded, how far the bolster rises above the springs' free length, wheel
+  loads and the time a wheel is off the rail, the force balance). Beside it the amplitude at which the viscous
+  (linear) multibody vehicle's springs would reach zero force, from its deflection gain.
+
+Options: ``quick`` (two frequencies, short runs); ``extra``: ``full`` (True: the full grid, 10 frequencies x 4
+amplitudes, settling 16 periods and fitting 8, about 15 min on one core; ``examples/sweeps/gondola000-nonlinear.toml``
+spreads it), ``frequencies`` [Hz] and ``amplitudes`` [mm] (lists, override the grid), ``settle_periods`` and
+``fit_periods`` (3 and 4, full grid 16 and 8), ``speed_kmh`` (60).
 """
 
 from __future__ import annotations
@@ -43,6 +53,12 @@ GRIDS = {  # frequencies [Hz], amplitudes [mm]
     "default": ([1.5, 2.2, 3.2], [2.0, 10.0]),
     "full": ([1.0, 1.5, 2.0, 2.2, 2.5, 2.8, 3.2, 3.6, 4.0, 5.0], [1.0, 3.0, 10.0, 20.0]),
 }
+#: periods to settle after the last wheelset reaches the full amplitude, and periods fitted. The full grid
+#: settles longer: where the spring sets lift off (20 mm near resonance) the response beats for about 20
+#: periods before it is periodic (at 2.0 Hz, 20 mm the bounce gain is 3.30 after 3 periods, 3.44 after 20).
+PERIODS = {"quick": (3.0, 4.0), "default": (3.0, 4.0), "full": (16.0, 8.0)}
+#: harmonic track input (as harmonic_sweep): the harmonic starts at this distance [m], over one wavelength
+START, RAMP_WAVELENGTHS = 5.0, 1.0
 
 
 def _wedges(model):
@@ -107,6 +123,8 @@ def run(p, options) -> CaseResult:
     freqs, amps_mm = GRIDS[mode]
     freqs = [float(f) for f in extra.get("frequencies", freqs)]
     amps = [float(a) * 1e-3 for a in extra.get("amplitudes", amps_mm)]
+    settle, fit = (float(extra.get("settle_periods", PERIODS[mode][0])),
+                   float(extra.get("fit_periods", PERIODS[mode][1])))
     V = float(extra.get("speed_kmh", 60.0)) / 3.6
     res = CaseResult("gondola000-nonlinear")
     s = res.summary
@@ -134,10 +152,21 @@ def run(p, options) -> CaseResult:
     # ---------------------------------------------------------------- harmonic response against frequency
     fine = np.linspace(0.5, 6.0, 221)
     lin_z, lin_p = _linear_gain(wagon, V, fine)
-    nl = harmonic_sweep(model, V, freqs, amps, outputs=OUT, elements=[wedges[0]])
+    sweep = dict(start=START, ramp_wavelengths=RAMP_WAVELENGTHS, settle_periods=settle, fit_periods=fit)
+    nl = harmonic_sweep(model, V, freqs, amps, outputs=OUT, elements=[wedges[0]], **sweep)
     visc_model = assemble(wedges_as_dampers(p, 0.5 * k_set, source="paper: seed 000, k = 1.7 t s/m per spring "
                                                                    "set, half per wedge"))
-    visc = harmonic_sweep(visc_model, V, freqs, [min(amps)], outputs=OUT)  # linear: one (small) amplitude
+    # linear: one (small) amplitude; the deflections of the springs that replace the wedges give the amplitude
+    # at which their dynamic force would reach the static preload (where a spring set would lift off)
+    visc_springs = [f"{w}.z" for w in wedges]
+    visc = harmonic_sweep(visc_model, V, freqs, [min(amps)], outputs=OUT, elements=visc_springs)
+    xs_visc = np.array([visc_model.static_element_force[visc_model.element_names.index(e)]
+                        / visc_model._par[visc_model.element_names.index(e)][0] for e in visc_springs])
+    s["lift_off"] = {
+        "option": "friction_wedge lift_off = true: the spring sets carry compression only (elements/friction_wedge.py)",
+        "static_deflection [mm]": {w: float(model.static_element_force[model.element_names.index(w)]
+                                            / model._par[model.element_names.index(w)][0] * 1e3) for w in wedges},
+    }
     lz, lp = _linear_gain(wagon, V, np.asarray(freqs))
     res.datasets["harmonic_response"] = nl
     res.datasets["harmonic_response_viscous"] = visc
@@ -154,7 +183,9 @@ def run(p, options) -> CaseResult:
         row = {"f [Hz]": f, "linear_bounce [m/m]": float(lz[j]), "linear_pitch [rad/m]": float(lp[j]),
                "viscous_multibody_bounce [m/m]": float(visc["gain"].values[0, j, 0]),
                "viscous_multibody_pitch [rad/m]": float(visc["gain"].values[0, j, 1]),
-               "A_lock [mm]": float(mu * G0 / (2 * np.pi * f) ** 2 * 1e3)}
+               "A_lock [mm]": float(mu * G0 / (2 * np.pi * f) ** 2 * 1e3),
+               "A_unbounded [mm]": float(_den_hartog_bound(mu, f, V, model) * 1e3),
+               "A_liftoff_viscous [mm]": float(np.min(xs_visc / visc["gain"].values[0, j, len(OUT):]) * 1e3)}
         for i, A in enumerate(amps):
             row[f"wedge_bounce_A{A * 1e3:g}mm [m/m]"] = float(nl["gain"].values[i, j, 0])
             row[f"wedge_pitch_A{A * 1e3:g}mm [rad/m]"] = float(nl["gain"].values[i, j, 1])
@@ -165,6 +196,22 @@ def run(p, options) -> CaseResult:
         f"viscous: {m}" for m in np.ravel(visc["failures"].values) if m]
     s["harmonic_failures"] = failed  # e.g. the spring sets unloading completely at large inputs near resonance
     s["lock_up_rule"] = "A_lock = mu g / (2 pi f)^2: below it the wedges stick (sprung acceleration < mu g)"
+    s["unbounded_rule"] = ("A_unbounded = (4 / pi) A_lock / |cos(2 pi L / lambda) cos(2 pi a / lambda)|: above it "
+                           "the wedge friction cannot bound a resonant bounce (Den Hartog 1931; L, a half the bogie "
+                           "base and wheelbase: the bounce input of the four wheels)")
+    s["liftoff_viscous_rule"] = ("A_liftoff_viscous: amplitude at which the viscous multibody vehicle's first "
+                                 "spring set would leave its static deflection (static deflection / its "
+                                 "deflection gain): above it the linear model's springs pull")
+    # loss of contact where the front-left spring set's deflection swings by more than half its static one
+    xs0 = s["lift_off"]["static_deflection [mm]"][wedges[0]] * 1e-3
+    details = []
+    for i, A in enumerate(amps):
+        for j, f in enumerate(freqs):
+            hr = nl["half_range"].values[i, j, len(OUT)] * A
+            if np.isfinite(hr) and hr > 0.5 * xs0:
+                details.append(_contact_loss(model, V, f, A, settle, fit, wedges,
+                                             float(nl["gain"].values[i, j, 0])))
+    s["lift_off"]["points"] = details
 
     # ---------------------------------------------------------------- dynamic wheel loads on ORE B176 track
     dur = {"quick": 3.0, "default": 6.0, "full": 20.0}[mode]
@@ -195,6 +242,82 @@ def run(p, options) -> CaseResult:
                            "of the dynamic loads over ORE B176 low-level irregularities, tangent and R = 600 m.",
         })
     return res
+
+
+def _den_hartog_bound(mu, f, V, model):
+    """Track amplitude [m] above which the wedges' friction cannot bound a resonant bounce: the friction of all
+    sets is mu times the sprung weight, and a Coulomb force F bounds the resonance of a forced oscillator only
+    while F > (pi / 4) P0 (Den Hartog, Forced vibrations with combined Coulomb and viscous friction, Trans. ASME
+    53, 1931; P0 = m w^2 A_eff for base motion), ``A_eff = A |cos(2 pi L / lambda) cos(2 pi a / lambda)|`` the
+    bounce input of the four wheels (``L``, ``a`` half the bogie-centre distance and half the wheelbase)."""
+    x = np.sort(list(model.wheelset_positions().values()))
+    L = 0.25 * (x[-1] + x[-2] - x[0] - x[1])
+    a = 0.25 * (x[-1] - x[-2] + x[1] - x[0])
+    lam = V / f
+    filt = abs(np.cos(2 * np.pi * L / lam) * np.cos(2 * np.pi * a / lam))
+    return 4.0 / np.pi * mu * G0 / (2 * np.pi * f) ** 2 / max(filt, 1e-9)
+
+
+def _contact_loss(model, V, f, A, settle, fit, wedges, gain_sweep):
+    """One harmonic run (the track of harmonic_sweep) at frequency ``f`` [Hz] and amplitude ``A`` [m], and the
+    loss of contact over the fitted periods: per spring set the fraction of time it carries less than 1 % of its
+    static force and how far the bolster rises above the springs' free length; per wheel the smallest and
+    largest Q / Q0 and the fraction of time below 1 % of Q0 (off the rail); the force balance (mean total wheel
+    load over whole periods against the vehicle's weight)."""
+    from raildyn.analysis.harmonic import first_harmonic
+    from raildyn.simulate import simulate
+    from raildyn.track.irregularity import HarmonicIrregularity
+    from raildyn.track.layout import TrackLayout
+
+    lo, hi = model.track_extent()
+    lam = V / f
+    irr = HarmonicIrregularity(float(A), float(lam), start=START, ramp=RAMP_WAVELENGTHS * lam)
+    t_fit = (START + RAMP_WAVELENGTHS * lam - lo) / V + settle / f
+    duration = t_fit + fit / f
+    lay = TrackLayout().tangent(V * duration + hi + 200.0)
+    lay.irregularities = {"vertical": irr}
+    dt = min(0.001, 1.0 / (200 * f))  # fine enough for the impacts of the landing bolster in the wheel loads
+    res = simulate(model, lay, V, duration, dt_out=dt, outputs=("bodies", "wheels", "suspension", "states"))
+    out = {"f [Hz]": f, "A [mm]": A * 1e3, "status": res.status}
+    if res.status != "ok":
+        out["message"] = res.message
+        return out
+    ds = res.dataset
+    t = ds["time"].values
+    m = t >= t_fit - 1e-9
+    idx = [model.element_names.index(w) for w in wedges]
+    F0 = model.static_element_force[idx]
+    xs = F0 / np.array([model._par[e][0] for e in idx])
+    F = ds["force"].sel(element=wedges).values[m]
+    D = ds["deflection"].sel(element=wedges).values[m]
+    Q = ds["Q"].values[m]
+    Q0 = ds["Q0"].values
+    W = float(np.sum(model.B[:, 0])) * G0
+    z = ds["z"].sel(body="carbody").values[m]
+    out.update({
+        "bounce_gain [m/m]": abs(first_harmonic(t[m], z, f)) / A,
+        "bounce_gain_sweep [m/m]": gain_sweep,
+        "carbody_z_max [mm]": float(z.max() * 1e3), "carbody_z_min [mm]": float(z.min() * 1e3),
+        "spring_unloaded_fraction [-]": {w: float(np.mean(F[:, k] < 0.01 * F0[k])) for k, w in enumerate(wedges)},
+        "lift_above_free_length_max [mm]": {w: float(max(0.0, (D[:, k] - xs[k]).max()) * 1e3)
+                                            for k, w in enumerate(wedges)},
+        "spring_force_max / F0 [-]": {w: float(F[:, k].max() / F0[k]) for k, w in enumerate(wedges)},
+        "wheel_Q_min / Q0 [-]": float((Q / Q0).min()), "wheel_Q_max / Q0 [-]": float((Q / Q0).max()),
+        "wheel_off_rail_fraction [-]": dict(zip(model.wheel_names(), np.mean(Q < 0.01 * Q0, axis=0).tolist())),
+        "force_balance [-]": _force_balance(model, t[m], Q, ds["x"].values[m], W),
+    })
+    return out
+
+
+def _force_balance(model, t, Q, x, W):
+    """Vertical momentum balance of the whole vehicle over ``t`` [s]: ``(int sum Q dt - W T - dp) / (W T)``
+    [-], ``dp`` the change of the bodies' vertical momentum ``sum m_i z_i'`` over the interval, ``W`` [N] the
+    weight: zero for a right-hand side whose contact and gravity forces balance (tangent, level track)."""
+    nb = len(model.bodies)
+    masses = model.B[:, 0]
+    p = x[:, 5 * nb + 1:10 * nb:5] @ masses  # vertical velocities of every body
+    T = t[-1] - t[0]
+    return float((np.trapezoid(Q.sum(axis=1), t) - W * T - (p[-1] - p[0])) / (W * T))
 
 
 def _fig_harmonic(nl, visc, fine, lin_z, lin_p, mu):
