@@ -75,21 +75,23 @@ def gondola():
     return assemble(VEHICLE)
 
 
-def _hand_wheel_loads(p):
+def _hand_wheel_loads(p, xc=None, yc=None, carbody_mass=None, e=0.75):
     """Static wheel loads [N] by statics alone: carbody (with freight) on the two centre bowls (lever rule along
     the wagon, its roll moment shared equally by the two bogies, as two equal roll supports under a rigid
     body), each bolster's load and moment on its two spring sets (2.036 m apart), each side frame's load
     halved onto its two axle boxes, each wheelset's two axle-box loads (at +-1.018 m) and its weight onto the
-    wheels at +-0.75 m (half the 1.5 m rail-centre distance)."""
+    wheels at +-e (0.75 m: half the 1.5 m rail-centre distance). ``xc``, ``yc`` [m] and ``carbody_mass`` [kg]
+    default to the vehicle file's carbody."""
     v = p.values
     b = {x.name: x for x in v.bodies}
     car = b["carbody"]
-    Wc = car.mass * G0
-    xc, yc = car.cog[0], car.cog[1]
+    Wc = (car.mass if carbody_mass is None else carbody_mass) * G0
+    xc = car.cog[0] if xc is None else xc
+    yc = car.cog[1] if yc is None else yc
     L = 4.325
     bowl = {1: Wc * (0.5 + xc / (2 * L)), 2: Wc * (0.5 - xc / (2 * L))}
     M = Wc * yc / 2  # roll moment on each bogie
-    h, e = 1.018, 0.75
+    h = 1.018
     Q = {}
     for k, ws in ((1, ("wheelset1", "wheelset2")), (2, ("wheelset3", "wheelset4"))):
         Vk = bowl[k] + b[f"bolster{k}"].mass * G0
@@ -113,6 +115,39 @@ def test_static_wheel_loads_of_the_offset_freight_match_a_hand_calculation(gondo
         assert model[name] == pytest.approx(q, rel=5e-3), name
     # the offset freight loads the front bogie and the left side
     assert model["wheelset1.left"] > model["wheelset1.right"] > model["wheelset4.left"] > model["wheelset4.right"]
+
+
+def test_static_wheel_loads_from_x0_b0_of_seed_000_by_levers(gondola):
+    """The chain from seed 000's freight offset to the wheel loads, closed form: the carbody's centre of mass
+    from the body (14.2 t, centred) and the freight (60.82 t at x0 = 1.0 m, b0 = 0.1 m) by moments,
+    x_c = m_f x0 / (m_b + m_f), y_c = m_f b0 / (m_b + m_f); then the levers of _hand_wheel_loads. Checks the four
+    wheelset loads, the left / right split of each and the bogie split against the assembly's statics."""
+    g = params.load("gondola000").values
+    mb, mf, x0, b0 = g.body.mass, g.freight.mass, g.freight.x0, g.freight.b0
+    xc, yc = mf * x0 / (mb + mf), mf * b0 / (mb + mf)
+    assert (xc, yc) == (pytest.approx(0.8107, abs=1e-4), pytest.approx(0.08107, abs=1e-5))
+    # the wheel loads act at the contact points of S1002 on UIC60 1:20 (centred wheelset), not at the rail
+    # centres: their half distance from the profiles' contact geometry
+    g0 = gondola.wheelset_geometry[0]
+    i0 = int(np.argmin(np.abs(g0.y)))
+    e = float(g0.e[i0, 0, int(g0.first_point(0)[i0])])
+    assert 0.74 < e < 0.77
+    hand = _hand_wheel_loads(params.load(VEHICLE), xc=xc, yc=yc, carbody_mass=mb + mf, e=e)
+    model = dict(zip(gondola.wheel_names(), gondola.Q0))
+    for k in range(1, 5):
+        ws = f"wheelset{k}"
+        hl, hr = hand[f"{ws}.left"], hand[f"{ws}.right"]
+        ml, mr = model[f"{ws}.left"], model[f"{ws}.right"]
+        assert ml + mr == pytest.approx(hl + hr, rel=1e-3), ws  # the wheelset load
+        assert (ml - mr) == pytest.approx(hl - hr, rel=3e-3), ws  # the left / right split (about 20 kN)
+    front = sum(model[f"wheelset{k}.{sd}"] for k in (1, 2) for sd in ("left", "right"))
+    rear = sum(model[f"wheelset{k}.{sd}"] for k in (3, 4) for sd in ("left", "right"))
+    hand_front = sum(hand[f"wheelset{k}.{sd}"] for k in (1, 2) for sd in ("left", "right"))
+    hand_rear = sum(hand[f"wheelset{k}.{sd}"] for k in (3, 4) for sd in ("left", "right"))
+    assert front / rear == pytest.approx(hand_front / hand_rear, rel=1e-3)
+    # the lever rule alone for the bogie split of the carbody: (L + x_c) / (L - x_c), L = 4.325 m
+    Wc = (mb + mf) * G0
+    assert hand_front - hand_rear == pytest.approx(Wc * xc / 4.325, rel=1e-9)
 
 
 def test_carbody_mass_and_centre_follow_from_the_gondola000_parameters():

@@ -53,10 +53,13 @@ GRIDS = {  # frequencies [Hz], amplitudes [mm]
     "default": ([1.5, 2.2, 3.2], [2.0, 10.0]),
     "full": ([1.0, 1.5, 2.0, 2.2, 2.5, 2.8, 3.2, 3.6, 4.0, 5.0], [1.0, 3.0, 10.0, 20.0]),
 }
-#: periods to settle after the last wheelset reaches the full amplitude, and periods fitted. The full grid
-#: settles longer: where the spring sets lift off (20 mm near resonance) the response beats for about 20
-#: periods before it is periodic (at 2.0 Hz, 20 mm the bounce gain is 3.30 after 3 periods, 3.44 after 20).
-PERIODS = {"quick": (3.0, 4.0), "default": (3.0, 4.0), "full": (16.0, 8.0)}
+#: periods to settle after the last wheelset reaches the full amplitude, and periods fitted (friction wedges;
+#: the viscous vehicle, 3 % damped, settles within 16). Near the amplitude above which the friction cannot bound
+#: the resonance (``A_unbounded``) the response builds up slowly: at 2.2 Hz and 10 mm the bounce gain is 1.34
+#: after 3 periods, 2.59 after 16, 4.05 after 40, 4.855 after 80 and 160; where the spring sets lift off (20 mm)
+#: it beats for about 20 periods (2.0 Hz: 3.30 after 3, 3.45 after 40 and 80).
+PERIODS = {"quick": (3.0, 4.0), "default": (80.0, 16.0), "full": (80.0, 16.0)}
+VISCOUS_PERIODS = (16.0, 8.0)
 #: harmonic track input (as harmonic_sweep): the harmonic starts at this distance [m], over one wavelength
 START, RAMP_WAVELENGTHS = 5.0, 1.0
 
@@ -153,13 +156,15 @@ def run(p, options) -> CaseResult:
     fine = np.linspace(0.5, 6.0, 221)
     lin_z, lin_p = _linear_gain(wagon, V, fine)
     sweep = dict(start=START, ramp_wavelengths=RAMP_WAVELENGTHS, settle_periods=settle, fit_periods=fit)
-    nl = harmonic_sweep(model, V, freqs, amps, outputs=OUT, elements=[wedges[0]], **sweep)
+    nl = harmonic_sweep(model, V, freqs, amps, outputs=OUT, elements=wedges, **sweep)
     visc_model = assemble(wedges_as_dampers(p, 0.5 * k_set, source="paper: seed 000, k = 1.7 t s/m per spring "
                                                                    "set, half per wedge"))
     # linear: one (small) amplitude; the deflections of the springs that replace the wedges give the amplitude
     # at which their dynamic force would reach the static preload (where a spring set would lift off)
     visc_springs = [f"{w}.z" for w in wedges]
-    visc = harmonic_sweep(visc_model, V, freqs, [min(amps)], outputs=OUT, elements=visc_springs)
+    visc = harmonic_sweep(visc_model, V, freqs, [min(amps)], outputs=OUT, elements=visc_springs,
+                          **{**sweep, "settle_periods": min(settle, VISCOUS_PERIODS[0]),
+                             "fit_periods": min(fit, VISCOUS_PERIODS[1])})
     xs_visc = np.array([visc_model.static_element_force[visc_model.element_names.index(e)]
                         / visc_model._par[visc_model.element_names.index(e)][0] for e in visc_springs])
     s["lift_off"] = {
@@ -202,13 +207,13 @@ def run(p, options) -> CaseResult:
     s["liftoff_viscous_rule"] = ("A_liftoff_viscous: amplitude at which the viscous multibody vehicle's first "
                                  "spring set would leave its static deflection (static deflection / its "
                                  "deflection gain): above it the linear model's springs pull")
-    # loss of contact where the front-left spring set's deflection swings by more than half its static one
-    xs0 = s["lift_off"]["static_deflection [mm]"][wedges[0]] * 1e-3
+    # loss of contact where a spring set's deflection swings by more than half its static deflection
+    xs_w = np.array([s["lift_off"]["static_deflection [mm]"][w] * 1e-3 for w in wedges])
     details = []
     for i, A in enumerate(amps):
         for j, f in enumerate(freqs):
-            hr = nl["half_range"].values[i, j, len(OUT)] * A
-            if np.isfinite(hr) and hr > 0.5 * xs0:
+            hr = nl["half_range"].values[i, j, len(OUT):] * A
+            if np.all(np.isfinite(hr)) and np.any(hr > 0.5 * xs_w):
                 details.append(_contact_loss(model, V, f, A, settle, fit, wedges,
                                              float(nl["gain"].values[i, j, 0])))
     s["lift_off"]["points"] = details
