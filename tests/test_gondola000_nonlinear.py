@@ -200,6 +200,66 @@ def test_assembled_wedge_hysteresis_is_2_mu_Fs(gondola):
     assert forces[0] - forces[1] == pytest.approx(2 * mu * Fs, rel=1e-6)
 
 
+def test_gondola_spring_sets_lift_off_without_tension_or_friction(gondola):
+    """The vehicle file's wedges have lift_off = true: a bolster raised by more than its springs' static
+    deflection gets no force from them (no tension, no friction, whatever the friction state and the rate),
+    while at the static position the force is the static preload."""
+    names = gondola.element_names
+    off, dnames, _ = gondola.diagnostics["elements"]
+    wedges = [n for n, k in zip(names, gondola.element_kinds) if k == "friction_wedge"]
+    assert len(wedges) == 8
+    x = gondola.initial_state()
+    _, d, _ = gondola.evaluate(x, 16.0)
+    for w in wedges:
+        e = names.index(w)
+        assert d[off + 2 * dnames.index(w) + 1] == pytest.approx(gondola.static_element_force[e], rel=1e-6)
+    e = names.index(wedges[0])
+    lift = gondola.static_element_force[e] / gondola._par[e][0] + 0.02  # 20 mm above the free length
+    xx = x.copy()
+    xx[gondola.state_index("bolster1.z")] += lift
+    xx[gondola.state_index("bolster1.z:vel")] = 0.3
+    for w in wedges[:4]:
+        xx[gondola.state_index(f"{w}.T_ratio")] = 0.7
+    _, d, _ = gondola.evaluate(xx, 16.0)
+    for w in wedges[:4]:  # the front bogie's spring sets
+        f = d[off + 2 * dnames.index(w) + 1]
+        assert 0.0 <= f < 1e-6, (w, f)
+    assert gondola.state_units()[gondola.state_index(f"{wedges[0]}.T_ratio")] == "1"
+
+
+def test_lift_off_needs_a_static_deflection_and_a_vertical_axis():
+    from raildyn.assembly import assemble
+    from raildyn.params import ParameterError
+
+    p = params.load(VEHICLE)
+    i = next(i for i, c in enumerate(p.values.connections) if c.type == "friction_wedge")
+    with pytest.raises(ParameterError, match="static deflection .* 30 lift_off_eps"):
+        assemble(p.with_values({f"connections.{i}.lift_off_eps": "5 mm"}, source="user: test"))
+    with pytest.raises(ParameterError, match="lift_off = true needs axis = 'z'"):
+        p.with_values({f"connections.{i}.axis": "y"}, source="user: test")
+
+
+@pytest.mark.slow
+def test_gondola_lifts_off_its_springs_at_20_mm_near_resonance_and_balances_its_weight(gondola):
+    """2.0 Hz, 20 mm (above Den Hartog's bound for the wedge friction, A_unbounded = 10.4 mm): the run completes,
+    the front bolster lifts off its springs for part of each period, no spring set pulls, the wheels of the front
+    bogie leave the rail briefly, and the vertical momentum balance of the whole vehicle holds (mean of the wheel
+    loads against the weight, with the change of the bodies' momentum; independent of the element laws)."""
+    from raildyn.cases.gondola000_nonlinear import _contact_loss, _den_hartog_bound
+
+    assert _den_hartog_bound(0.1, 2.0, 60 / 3.6, gondola) == pytest.approx(
+        4 / np.pi * 0.1 * G0 / (4 * np.pi) ** 2 / abs(np.cos(2 * np.pi * 4.325 / (60 / 3.6 / 2.0))
+                                                      * np.cos(2 * np.pi * 0.925 / (60 / 3.6 / 2.0))), rel=1e-9)
+    wedges = [n for n, k in zip(gondola.element_names, gondola.element_kinds) if k == "friction_wedge"]
+    r = _contact_loss(gondola, 60 / 3.6, 2.0, 0.02, 3.0, 4.0, wedges, float("nan"))
+    assert r["status"] == "ok", r.get("message")
+    unloaded = r["spring_unloaded_fraction [-]"]
+    assert min(unloaded[w] for w in wedges[:4]) > 0.2  # the front bogie's spring sets
+    assert max(r["lift_above_free_length_max [mm]"].values()) > 20.0
+    assert r["wheel_Q_min / Q0 [-]"] < 0.05
+    assert abs(r["force_balance [-]"]) < 5e-3
+
+
 # ------------------------------------------------------------------ harmonic irregularity
 def test_harmonic_irregularity_in_a_track_table():
     from raildyn.track.irregularity import HarmonicIrregularity

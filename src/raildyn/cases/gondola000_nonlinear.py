@@ -53,13 +53,13 @@ GRIDS = {  # frequencies [Hz], amplitudes [mm]
     "default": ([1.5, 2.2, 3.2], [2.0, 10.0]),
     "full": ([1.0, 1.5, 2.0, 2.2, 2.5, 2.8, 3.2, 3.6, 4.0, 5.0], [1.0, 3.0, 10.0, 20.0]),
 }
-#: periods to settle after the last wheelset reaches the full amplitude, and periods fitted (friction wedges;
-#: the viscous vehicle, 3 % damped, settles within 16). Near the amplitude above which the friction cannot bound
-#: the resonance (``A_unbounded``) the response builds up slowly: at 2.2 Hz and 10 mm the bounce gain is 1.34
-#: after 3 periods, 2.59 after 16, 4.05 after 40, 4.855 after 80 and 160; where the spring sets lift off (20 mm)
-#: it beats for about 20 periods (2.0 Hz: 3.30 after 3, 3.45 after 40 and 80).
+#: periods to settle after the last wheelset reaches the full amplitude, and periods fitted. Friction wedges:
+#: near the amplitude above which the friction cannot bound the resonance (``A_unbounded``) the response builds
+#: up slowly (2.2 Hz, 10 mm: bounce gain 1.34 after 3 periods, 2.59 after 16, 4.05 after 40, 4.855 after 80 and
+#: 160); where the spring sets lift off (20 mm) it beats for about 20 periods (2.0 Hz: 3.30 after 3, 3.45 after
+#: 40 and 80). The viscous vehicle (3 % damped) settles within 40 (2.2 Hz: 9.04 after 16, 8.93 after 40 and 80).
 PERIODS = {"quick": (3.0, 4.0), "default": (80.0, 16.0), "full": (80.0, 16.0)}
-VISCOUS_PERIODS = (16.0, 8.0)
+VISCOUS_PERIODS = (40.0, 8.0)
 #: harmonic track input (as harmonic_sweep): the harmonic starts at this distance [m], over one wavelength
 START, RAMP_WAVELENGTHS = 5.0, 1.0
 
