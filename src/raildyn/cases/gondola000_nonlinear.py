@@ -162,15 +162,14 @@ def run(p, options) -> CaseResult:
     # linear: one (small) amplitude; the deflections of the springs that replace the wedges give the amplitude
     # at which their dynamic force would reach the static preload (where a spring set would lift off)
     visc_springs = [f"{w}.z" for w in wedges]
-    visc = harmonic_sweep(visc_model, V, freqs, [min(amps)], outputs=OUT, elements=visc_springs,
+    a_visc = min(min(amps), 0.002)  # small: the viscous vehicle's springs pull (and its wheels lift) from ~5 mm
+    visc = harmonic_sweep(visc_model, V, freqs, [a_visc], outputs=OUT, elements=visc_springs,
                           **{**sweep, "settle_periods": min(settle, VISCOUS_PERIODS[0]),
                              "fit_periods": min(fit, VISCOUS_PERIODS[1])})
-    xs_visc = np.array([visc_model.static_element_force[visc_model.element_names.index(e)]
-                        / visc_model._par[visc_model.element_names.index(e)][0] for e in visc_springs])
+    xs_visc = _static_deflections(visc_model, visc_springs)
     s["lift_off"] = {
         "option": "friction_wedge lift_off = true: the spring sets carry compression only (elements/friction_wedge.py)",
-        "static_deflection [mm]": {w: float(model.static_element_force[model.element_names.index(w)]
-                                            / model._par[model.element_names.index(w)][0] * 1e3) for w in wedges},
+        "static_deflection [mm]": dict(zip(wedges, (_static_deflections(model, wedges) * 1e3).tolist())),
     }
     lz, lp = _linear_gain(wagon, V, np.asarray(freqs))
     res.datasets["harmonic_response"] = nl
@@ -240,13 +239,26 @@ def run(p, options) -> CaseResult:
             "harmonic_response": f"Carbody bounce and pitch per metre of harmonic track level at {V * 3.6:g} km/h: "
                                  f"the viscous multibody vehicle follows seed 000's linear model (resonances "
                                  f"{f_b:.2f} and {f_g:.2f} Hz); with friction wedges the small amplitudes ride "
-                                 "locked (gain near the rigid-body value, no resonance), the large ones slip.",
+                                 "locked (gain near the rigid-body value, no resonance), larger ones slip, and above "
+                                 "the friction's bound near resonance the bolsters lift off their springs.",
             "wedge_lockup": "Wedge deflection per metre of input: near zero where the input is below the "
                             "lock-up amplitude mu g / (2 pi f)^2 (dashed), growing where the wedges slip.",
             "wheel_loads": "Static wheel loads of the offset freight (front-left wheels heaviest) and the range "
                            "of the dynamic loads over ORE B176 low-level irregularities, tangent and R = 600 m.",
         })
     return res
+
+
+def _static_deflections(model, elements):
+    """Static deflection [m] of vertical spring elements (friction wedges, or the ``<connection>.z`` springs of
+    :func:`~raildyn.assembly.variants.wedges_as_dampers`): static force over the connection's stiffness."""
+    conns = {c.name: c for c in model.description.values.connections}
+    out = []
+    for e in elements:
+        c = conns[e] if e in conns else conns[e.rsplit(".", 1)[0]]
+        k = c.k if c.type == "friction_wedge" else c.k[2]
+        out.append(model.static_element_force[model.element_names.index(e)] / k)
+    return np.array(out)
 
 
 def _den_hartog_bound(mu, f, V, model):
@@ -290,9 +302,8 @@ def _contact_loss(model, V, f, A, settle, fit, wedges, gain_sweep):
     ds = res.dataset
     t = ds["time"].values
     m = t >= t_fit - 1e-9
-    idx = [model.element_names.index(w) for w in wedges]
-    F0 = model.static_element_force[idx]
-    xs = F0 / np.array([model._par[e][0] for e in idx])
+    F0 = model.static_element_force[[model.element_names.index(w) for w in wedges]]
+    xs = _static_deflections(model, wedges)
     F = ds["force"].sel(element=wedges).values[m]
     D = ds["deflection"].sel(element=wedges).values[m]
     Q = ds["Q"].values[m]
@@ -392,7 +403,8 @@ CAPTIONS = {
     "harmonic_response": (
         "Carbody bounce and pitch (galloping) per metre of harmonic vertical track input against frequency, at "
         "several amplitudes, beside seed 000's equivalent viscous model: the viscous multibody vehicle follows "
-        "it; with friction wedges small amplitudes lock the springs (no resonance) and large ones slip."),
+        "it; with friction wedges small amplitudes lock the springs (no resonance), larger ones slip, and near "
+        "resonance above Den Hartog's bound the bolsters lift off their springs (loss of contact in the summary)."),
     "wedge_lockup": (
         "Deflection of the friction-wedge spring sets per metre of input against frequency: near zero below the "
         "lock-up amplitude mu g / (2 pi f)^2 (dashed), where the wedges stick, and growing once they slip."),
