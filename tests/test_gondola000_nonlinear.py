@@ -239,7 +239,6 @@ def test_lift_off_needs_a_static_deflection_and_a_vertical_axis():
         p.with_values({f"connections.{i}.axis": "y"}, source="user: test")
 
 
-@pytest.mark.slow
 def test_gondola_lifts_off_its_springs_at_20_mm_near_resonance_and_balances_its_weight(gondola):
     """2.0 Hz, 20 mm (above Den Hartog's bound for the wedge friction, A_unbounded = 10.4 mm): the run completes,
     the front bolster lifts off its springs for part of each period, no spring set pulls, the wheels of the front
