@@ -661,8 +661,9 @@ class AssembledVehicle:
 
     def state_units(self) -> list[str]:
         """Unit of each state, in state order: positions m / rad, velocities m/s / rad/s, internal element
-        states N (leaf-spring force ``F``, link friction forces ``T<i>``) or m (damper elongation ``u``, buffer
-        compressions ``xi_*``), the travelled distance m."""
+        states N (leaf-spring force ``F``, link friction forces ``T<i>``), m (damper elongation ``u``, buffer
+        compressions ``xi_*``) or 1 (a lift-off wedge's friction over its threshold, ``T_ratio``), the travelled
+        distance m."""
         units = []
         for name in self.state_names:
             head, _, last = name.rpartition(".")

@@ -46,8 +46,9 @@ value like ``numerics.dead_band_eps``; 0 gives the ideal, non-smooth ramp ``max(
   ``k_stick F_s / F0``, proportional to the normal force (assumed: the tangential stiffness of rough rubbing
   faces grows with the normal load; at the static load it is ``k_stick``). The threshold ``mu F_s`` and the
   stick stiffness then vanish together at lift-off and the state stays bounded; with a fixed ``k_stick`` the
-  slip travel ``mu F_s / k_stick`` would go to zero and the friction state's rate become unbounded, which is
-  where the step size collapsed before this option existed.
+  slip travel ``mu F_s / k_stick`` would go to zero and the friction state's rate (about
+  ``n k_stick |v| / (mu F_s)`` near the threshold) become unbounded: an explicit integrator's step would have to
+  shrink with the spring force.
 
 Closed forms the tests check (``tests/test_friction_wedge_lift_off.py``): a mass on a unilateral spring dropped
 from a height ``h`` compresses it by ``c_max = x_s + sqrt(x_s^2 + 2 x_s h)`` (``x_s = m g / k``, energy balance)
