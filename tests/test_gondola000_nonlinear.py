@@ -75,21 +75,23 @@ def gondola():
     return assemble(VEHICLE)
 
 
-def _hand_wheel_loads(p):
+def _hand_wheel_loads(p, xc=None, yc=None, carbody_mass=None, e=0.75):
     """Static wheel loads [N] by statics alone: carbody (with freight) on the two centre bowls (lever rule along
     the wagon, its roll moment shared equally by the two bogies, as two equal roll supports under a rigid
     body), each bolster's load and moment on its two spring sets (2.036 m apart), each side frame's load
     halved onto its two axle boxes, each wheelset's two axle-box loads (at +-1.018 m) and its weight onto the
-    wheels at +-0.75 m (half the 1.5 m rail-centre distance)."""
+    wheels at +-e (0.75 m: half the 1.5 m rail-centre distance). ``xc``, ``yc`` [m] and ``carbody_mass`` [kg]
+    default to the vehicle file's carbody."""
     v = p.values
     b = {x.name: x for x in v.bodies}
     car = b["carbody"]
-    Wc = car.mass * G0
-    xc, yc = car.cog[0], car.cog[1]
+    Wc = (car.mass if carbody_mass is None else carbody_mass) * G0
+    xc = car.cog[0] if xc is None else xc
+    yc = car.cog[1] if yc is None else yc
     L = 4.325
     bowl = {1: Wc * (0.5 + xc / (2 * L)), 2: Wc * (0.5 - xc / (2 * L))}
     M = Wc * yc / 2  # roll moment on each bogie
-    h, e = 1.018, 0.75
+    h = 1.018
     Q = {}
     for k, ws in ((1, ("wheelset1", "wheelset2")), (2, ("wheelset3", "wheelset4"))):
         Vk = bowl[k] + b[f"bolster{k}"].mass * G0
@@ -113,6 +115,39 @@ def test_static_wheel_loads_of_the_offset_freight_match_a_hand_calculation(gondo
         assert model[name] == pytest.approx(q, rel=5e-3), name
     # the offset freight loads the front bogie and the left side
     assert model["wheelset1.left"] > model["wheelset1.right"] > model["wheelset4.left"] > model["wheelset4.right"]
+
+
+def test_static_wheel_loads_from_x0_b0_of_seed_000_by_levers(gondola):
+    """The chain from seed 000's freight offset to the wheel loads, closed form: the carbody's centre of mass
+    from the body (14.2 t, centred) and the freight (60.82 t at x0 = 1.0 m, b0 = 0.1 m) by moments,
+    x_c = m_f x0 / (m_b + m_f), y_c = m_f b0 / (m_b + m_f); then the levers of _hand_wheel_loads. Checks the four
+    wheelset loads, the left / right split of each and the bogie split against the assembly's statics."""
+    g = params.load("gondola000").values
+    mb, mf, x0, b0 = g.body.mass, g.freight.mass, g.freight.x0, g.freight.b0
+    xc, yc = mf * x0 / (mb + mf), mf * b0 / (mb + mf)
+    assert (xc, yc) == (pytest.approx(0.8107, abs=1e-4), pytest.approx(0.08107, abs=1e-5))
+    # the wheel loads act at the contact points of S1002 on UIC60 1:20 (centred wheelset), not at the rail
+    # centres: their half distance from the profiles' contact geometry
+    g0 = gondola.wheelset_geometry[0]
+    i0 = int(np.argmin(np.abs(g0.y)))
+    e = float(g0.e[i0, 0, int(g0.first_point(0)[i0])])
+    assert 0.74 < e < 0.77
+    hand = _hand_wheel_loads(params.load(VEHICLE), xc=xc, yc=yc, carbody_mass=mb + mf, e=e)
+    model = dict(zip(gondola.wheel_names(), gondola.Q0))
+    for k in range(1, 5):
+        ws = f"wheelset{k}"
+        hl, hr = hand[f"{ws}.left"], hand[f"{ws}.right"]
+        ml, mr = model[f"{ws}.left"], model[f"{ws}.right"]
+        assert ml + mr == pytest.approx(hl + hr, rel=1e-3), ws  # the wheelset load
+        assert (ml - mr) == pytest.approx(hl - hr, rel=3e-3), ws  # the left / right split (about 20 kN)
+    front = sum(model[f"wheelset{k}.{sd}"] for k in (1, 2) for sd in ("left", "right"))
+    rear = sum(model[f"wheelset{k}.{sd}"] for k in (3, 4) for sd in ("left", "right"))
+    hand_front = sum(hand[f"wheelset{k}.{sd}"] for k in (1, 2) for sd in ("left", "right"))
+    hand_rear = sum(hand[f"wheelset{k}.{sd}"] for k in (3, 4) for sd in ("left", "right"))
+    assert front / rear == pytest.approx(hand_front / hand_rear, rel=1e-3)
+    # the lever rule alone for the bogie split of the carbody: (L + x_c) / (L - x_c), L = 4.325 m
+    Wc = (mb + mf) * G0
+    assert hand_front - hand_rear == pytest.approx(Wc * xc / 4.325, rel=1e-9)
 
 
 def test_carbody_mass_and_centre_follow_from_the_gondola000_parameters():
@@ -163,6 +198,65 @@ def test_assembled_wedge_hysteresis_is_2_mu_Fs(gondola):
     Fs = m.static_element_force[e]
     mu = next(c.mu for c in p.values.connections if c.type == "friction_wedge")
     assert forces[0] - forces[1] == pytest.approx(2 * mu * Fs, rel=1e-6)
+
+
+def test_gondola_spring_sets_lift_off_without_tension_or_friction(gondola):
+    """The vehicle file's wedges have lift_off = true: a bolster raised by more than its springs' static
+    deflection gets no force from them (no tension, no friction, whatever the friction state and the rate),
+    while at the static position the force is the static preload."""
+    names = gondola.element_names
+    off, dnames, _ = gondola.diagnostics["elements"]
+    wedges = [n for n, k in zip(names, gondola.element_kinds) if k == "friction_wedge"]
+    assert len(wedges) == 8
+    x = gondola.initial_state()
+    _, d, _ = gondola.evaluate(x, 16.0)
+    for w in wedges:
+        e = names.index(w)
+        assert d[off + 2 * dnames.index(w) + 1] == pytest.approx(gondola.static_element_force[e], rel=1e-6)
+    e = names.index(wedges[0])
+    lift = gondola.static_element_force[e] / gondola._par[e][0] + 0.02  # 20 mm above the free length
+    xx = x.copy()
+    xx[gondola.state_index("bolster1.z")] += lift
+    xx[gondola.state_index("bolster1.z:vel")] = 0.3
+    for w in wedges[:4]:
+        xx[gondola.state_index(f"{w}.T_ratio")] = 0.7
+    _, d, _ = gondola.evaluate(xx, 16.0)
+    for w in wedges[:4]:  # the front bogie's spring sets
+        f = d[off + 2 * dnames.index(w) + 1]
+        assert 0.0 <= f < 1e-6, (w, f)
+    assert gondola.state_units()[gondola.state_index(f"{wedges[0]}.T_ratio")] == "1"
+
+
+def test_lift_off_needs_a_static_deflection_and_a_vertical_axis():
+    from raildyn.assembly import assemble
+    from raildyn.params import ParameterError
+
+    p = params.load(VEHICLE)
+    i = next(i for i, c in enumerate(p.values.connections) if c.type == "friction_wedge")
+    with pytest.raises(ParameterError, match="static deflection .* 30 lift_off_eps"):
+        assemble(p.with_values({f"connections.{i}.lift_off_eps": "5 mm"}, source="user: test"))
+    with pytest.raises(ParameterError, match="lift_off = true needs axis = 'z'"):
+        p.with_values({f"connections.{i}.axis": "y"}, source="user: test")
+
+
+def test_gondola_lifts_off_its_springs_at_20_mm_near_resonance_and_balances_its_weight(gondola):
+    """2.0 Hz, 20 mm (above Den Hartog's bound for the wedge friction, A_unbounded = 10.4 mm): the run completes,
+    the front bolster lifts off its springs for part of each period, no spring set pulls, the wheels of the front
+    bogie leave the rail briefly, and the vertical momentum balance of the whole vehicle holds (mean of the wheel
+    loads against the weight, with the change of the bodies' momentum; independent of the element laws)."""
+    from raildyn.cases.gondola000_nonlinear import _contact_loss, _den_hartog_bound
+
+    assert _den_hartog_bound(0.1, 2.0, 60 / 3.6, gondola) == pytest.approx(
+        4 / np.pi * 0.1 * G0 / (4 * np.pi) ** 2 / abs(np.cos(2 * np.pi * 4.325 / (60 / 3.6 / 2.0))
+                                                      * np.cos(2 * np.pi * 0.925 / (60 / 3.6 / 2.0))), rel=1e-9)
+    wedges = [n for n, k in zip(gondola.element_names, gondola.element_kinds) if k == "friction_wedge"]
+    r = _contact_loss(gondola, 60 / 3.6, 2.0, 0.02, 3.0, 4.0, wedges, float("nan"))
+    assert r["status"] == "ok", r.get("message")
+    unloaded = r["spring_unloaded_fraction [-]"]
+    assert min(unloaded[w] for w in wedges[:4]) > 0.2  # the front bogie's spring sets
+    assert max(r["lift_above_free_length_max [mm]"].values()) > 20.0
+    assert r["wheel_Q_min / Q0 [-]"] < 0.05
+    assert abs(r["force_balance [-]"]) < 5e-3
 
 
 # ------------------------------------------------------------------ harmonic irregularity
