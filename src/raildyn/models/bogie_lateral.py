@@ -49,9 +49,13 @@ Wheel-rail forces (seed 003, eqs. 7-10), per wheelset, with track alignment zeta
 with the notations of eq. (9) (:func:`contact_notations`) and the creep coefficients of eq. (10)
 (:func:`kalker_creep_coefficients`). In eq. (7) the seed prints ``kappa = lambda`` on the right-hand side
 while the left-hand side carries ``phi = 1 + lambda``; ``alignment_creep="printed"`` (default) keeps the
-seed's ``lambda``, ``alignment_creep="relative"`` uses ``phi`` so that the lateral creepage depends on the
-wheelset's motion relative to the rails only, ``phi (y_o' - zeta')/V - alpha_o``. The homogeneous equations,
-hence the modes and the critical speed, are the same for both.
+seed's ``lambda``, ``alignment_creep="relative"`` uses ``phi``, ``phi (y_o' - zeta')/V - alpha_o``. The printed
+form is the kinematically right one: the rails do not move, so the wheel's lateral slip is ``y_o' - V alpha_o``
+whatever their direction, and only the contact-angle part ``lambda (y_o' - zeta')/V`` depends on the motion
+relative to the rails; "relative" mixes a velocity relative to the rails with a yaw relative to the centre line
+and puts a creep force ``2 chi_y Q_o zeta'`` on a wheelset rolling along skewed rails (kept to measure that
+error: docs/cases/coach003-nonlinear.md, ride). The homogeneous equations, hence the modes and the critical
+speed, are the same for both.
 
 The matrices are not symmetric (creep forces): use general eigen-solvers (:mod:`raildyn.analysis`).
 
