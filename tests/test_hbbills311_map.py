@@ -131,8 +131,10 @@ def full_map(tmp_path_factory):
     return hc.map_from_sweep(ds), hc.map_from_sweep(ds, "A_y_detrended")
 
 
-#: verdicts of the bundled (unfitted) set on the coarse map, as docs/cases/hbbills311.md reports them
-EXPECTED = {1: "not", 2: "partly", 3: "not", 4: "not"}
+#: verdicts of the bundled (unfitted) set on the coarse map, as docs/cases/hbbills311.md reports them (the full
+#: map's coarse-grid subset, current physics: point 2 went from "partly" to "not" with the corrections of
+#: 2026-12-23, the carbody's rank correlation with speed at 1 of the 6 radii R <= 750 m instead of 4)
+EXPECTED = {1: "not", 2: "not", 3: "not", 4: "not"}
 
 
 def _point(n):
