@@ -1,10 +1,11 @@
 """R = 300 m: the small trailing-wheelset flange oscillation (7-8 Hz) followed at constant speed down from a
 curve entry at 23.1 m/s and up from one at 14 m/s (10 s per step, A_y over the last 3 s, drift removed)."""
+
 import json
-import numpy as np
-from raildyn.models.freight_wagon import FreightWagon
-from raildyn.cases.hbbills311_curve import _layout
+
 from raildyn.analysis.bifurcation import continuation
+from raildyn.cases.hbbills311_curve import _layout
+from raildyn.models.freight_wagon import FreightWagon
 
 if __name__ == "__main__":
     m = FreightWagon("hbbills311")
@@ -15,7 +16,10 @@ if __name__ == "__main__":
         lay = _layout(300.0, m.params, 200.0 + max(sp) * (12.0 + len(sp) * 10.0 + 20.0))
         r = continuation(m, lay, sp, settle=12.0, hold=10.0, window=3.0)
         ds = r.to_xarray()
-        out[name] = {b: [round(float(x) * 1e3, 3) for x in ds["A_y"].sel(body=b).values] for b in ("carbody", "wheelset1", "wheelset2")}
+        out[name] = {
+            b: [round(float(x) * 1e3, 3) for x in ds["A_y"].sel(body=b).values]
+            for b in ("carbody", "wheelset1", "wheelset2")
+        }
         out[name]["speed"] = [float(s) for s in ds["speed"].values]
         print(name)
         for b in ("carbody", "wheelset2"):

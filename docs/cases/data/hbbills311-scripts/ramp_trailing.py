@@ -1,9 +1,13 @@
-import xarray as xr, numpy as np
+import xarray as xr
+
 from raildyn.analysis.bifurcation import window_amplitudes
+
 for tag in ("R300", "R1000"):
     for k in ("up", "down") + (("down_high",) if tag == "R300" else ()):
         ds = xr.open_dataset(f"out/hbbills311-curve/ramp_{k}_{tag}.nc")
-        w = window_amplitudes(ds, ["carbody", "wheelset1", "wheelset2"], start=float(ds.attrs["t_ramp"]), window=1.0, detrend="linear")
+        w = window_amplitudes(
+            ds, ["carbody", "wheelset1", "wheelset2"], start=float(ds.attrs["t_ramp"]), window=1.0, detrend="linear"
+        )
         V = w["speed"].values
         for b in ("carbody", "wheelset2"):
             a = w["A_y"].sel(body=b).values * 1e3
@@ -12,5 +16,5 @@ for tag in ("R300", "R1000"):
                 s = V[a > thr]
                 out.append(f">{thr}mm: {s.min():.1f}-{s.max():.1f}" if len(s) else f">{thr}mm: none")
             print(tag, k, b, "max %.2f" % a.max(), "; ".join(out))
-        a = w["A_y"].sel(body="wheelset2").values*1e3
+        a = w["A_y"].sel(body="wheelset2").values * 1e3
         print("   trailing:", " ".join(f"{v:.1f}:{x:.2f}" for v, x in zip(V[::2], a[::2])))
