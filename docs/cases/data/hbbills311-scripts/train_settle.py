@@ -49,7 +49,7 @@ for k in sorted(b):
     )
 X = np.array(rows)
 np.savetxt(
-    "docs/cases/data/hbbills311-train-settle60.csv",
+    sys.argv[2] if len(sys.argv) > 2 else "docs/cases/data/hbbills311-train-settle60.csv",
     X,
     delimiter=",",
     fmt="%.4g",
