@@ -226,5 +226,6 @@ def test_an_internal_error_is_one_line_with_exit_3(capsys, monkeypatch):
         raise ZeroDivisionError("deliberate")
 
     monkeypatch.setattr(cases, "available", boom)
+    monkeypatch.setattr(cases, "listing", boom)  # what `raildyn cases` reads (from the sources, no imports)
     code, text = _run(capsys, "cases")
     assert code == 3 and "internal error, a bug in raildyn (ZeroDivisionError: deliberate)" in text

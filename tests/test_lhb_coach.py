@@ -307,3 +307,26 @@ def test_every_reported_ride_value_has_an_interpretation_label():
     assert values
     missing = [k for k in values if k.replace(" [-]", " label") not in res.summary]
     assert not missing, missing[:5]
+
+
+def test_the_lateral_block_must_agree_with_the_values_it_repeats(tmp_path, capsys):
+    """One file per vehicle (issue 13): lhb_coach's [lateral] block repeats the bogie mass, the wheelset mass,
+    the bases, ... in the 17-DOF model's form; a copy that no longer agrees is an error naming both keys (from
+    Python and from the CLI), and changing both is accepted."""
+    from raildyn.cli import EXIT_BAD_INPUT, main
+
+    p = params.load("lhb_coach")
+    with pytest.raises(params.ParameterError, match=r"lateral.bogie.mass = 2600 does not agree with bogie.mass = "
+                                                    r"3000") as err:
+        p.with_values({"bogie.mass": 3000.0})
+    assert "lateral.carbody.mass = 15000 does not agree" in str(err.value)  # A2's carbody is the tare less bogies
+    with pytest.raises(params.ParameterError, match=r"lateral.wheelset.mass = 1200 \(x 2 = 2400\) does not agree "
+                                                    r"with unsprung_mass = 2600"):
+        p.with_values({"unsprung_mass": 2600.0})
+    q = p.with_values({"bogie.mass": 3000.0, "lateral.bogie.mass": 3000.0, "lateral.carbody.mass": 14200.0})
+    assert q.values.bogie.mass == q.part("lateral").values.bogie.mass == 3000.0
+    code = main(["--quiet", "run", "lhb-coach", "--quick", "--set", "wheelbase=3 m", "--out", str(tmp_path / "x")])
+    err = capsys.readouterr().err
+    assert code == EXIT_BAD_INPUT and "lateral.bogie.half_wheelbase = 1.448 (x 2 = 2.896) does not agree with " \
+                                      "wheelbase = 3" in err, err
+    assert not (tmp_path / "x").exists()

@@ -213,6 +213,9 @@ def _format_errors(model: type[BaseModel], err: ValidationError, raw: dict) -> l
             if _is_leaf_table(given):
                 given = given["value"]
             msg = e["msg"].removeprefix("Value error, ")
+            if isinstance(given, dict):  # a check across the keys of a table: its message names them
+                out.append(f"table '{key}': {msg}" if key else msg)
+                continue
             exp = _expected(model, loc)
             out.append(f"key '{key}': given {given!r}: {msg}" + (f" (expected {exp})" if exp else ""))
     return out

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from typing import ClassVar, Literal
 
-from pydantic import Field, PrivateAttr
+from pydantic import Field, PrivateAttr, model_validator
 
 from raildyn.params.schema import Quantity, Schema, register_schema
 from raildyn.params.schemas.blocks import Block, RigidBody
@@ -98,3 +98,34 @@ class LHBCoachParams(Block):
     lateral_params: str | None = Field(None, description="another bogie_vehicle_lateral parameter set of "
                                                          "arrangement A2 (name or path) instead of the [lateral] "
                                                          "block")
+
+    @model_validator(mode="after")
+    def _lateral_agrees(self):
+        """The ``[lateral]`` block repeats some of the coach's own values in the 17-DOF model's form (one file per
+        vehicle, two views of it): each copy must equal the value it repeats, so that the vertical and the lateral
+        analyses describe the same coach. A copy that differs is an error naming both keys (rel. 1e-6)."""
+        lat = self.lateral
+        if lat is None:
+            return self
+        pairs = [("bogie.mass", self.bogie.mass, "lateral.bogie.mass", lat.bogie.mass, 1.0),
+                 ("bogie.roll_inertia", self.bogie.roll_inertia, "lateral.bogie.roll_inertia",
+                  lat.bogie.roll_inertia, 1.0),
+                 ("unsprung_mass", self.unsprung_mass, "lateral.wheelset.mass", lat.wheelset.mass, 2.0),
+                 ("bogie_distance", self.bogie_distance, "lateral.carbody.pivot_half_distance",
+                  lat.carbody.pivot_half_distance, 2.0),
+                 ("wheelbase", self.wheelbase, "lateral.bogie.half_wheelbase", lat.bogie.half_wheelbase, 2.0),
+                 ("primary_base", self.primary_base, "lateral.primary.half_base", lat.primary.half_base, 2.0),
+                 ("secondary_base", self.secondary_base, "lateral.secondary.half_base", lat.secondary.half_base,
+                  2.0)]
+        a2 = [a for a in self.arrangements if a.name == "A2"]
+        if a2:
+            pairs.append(("arrangements A2 coach_mass - 2 (bogie.mass + unsprung_mass)",
+                          a2[0].coach_mass - 2 * (self.bogie.mass + self.unsprung_mass), "lateral.carbody.mass",
+                          lat.carbody.mass, 1.0))
+        bad = [f"{lk} = {lv:g} (x {f:g} = {f * lv:g}) does not agree with {k} = {v:g}" if f != 1 else
+               f"{lk} = {lv:g} does not agree with {k} = {v:g}"
+               for k, v, lk, lv, f in pairs if abs(f * lv - v) > 1e-6 * max(abs(v), abs(f * lv))]
+        if bad:
+            raise ValueError("the [lateral] block repeats values of the coach in the 17-DOF model's form, and they "
+                             "must agree (change both): " + "; ".join(bad))
+        return self
