@@ -44,7 +44,8 @@ for i, r in enumerate(R):
     jc = np.nanargmax(A[i, :, 0])
     jt = np.nanargmax(A[i, :, 2])
     print(
-        f"{r:6.0f} {A[i, jc, 0]:5.2f} ({V[i, jc]:4.1f}, j={jc})  {np.nanmax(A[i, :, 1]):5.2f}  {A[i, jt, 2]:5.2f} ({V[i, jt]:4.1f}, j={jt})"
+        f"{r:6.0f} {A[i, jc, 0]:5.2f} ({V[i, jc]:4.1f}, j={jc})  {np.nanmax(A[i, :, 1]):5.2f}  {A[i, jt, 2]:5.2f} "
+        f"({V[i, jt]:4.1f}, j={jt})"
     )
 # CSV
 rows = [
@@ -55,6 +56,8 @@ ft = ds["frequency_wheelset2"].values
 for i, r in enumerate(R):
     for j, a in enumerate(sm["ncla"].values):
         rows.append(
-            f"{r:.0f},{a:.1f},{V[i, j]:.2f},{A[i, j, 0]:.3f},{A[i, j, 1]:.3f},{A[i, j, 2]:.3f},{det[i, j, 0]:.3f},{det[i, j, 1]:.3f},{det[i, j, 2]:.3f},{prev[i, j, 0]:.3f},{prev[i, j, 2]:.3f},{fc[i, j]:.2f},{ft[i, j]:.2f},{sm['status'].values[i, j]}"
+            f"{r:.0f},{a:.1f},{V[i, j]:.2f},{A[i, j, 0]:.3f},{A[i, j, 1]:.3f},{A[i, j, 2]:.3f},{det[i, j, 0]:.3f},"
+            f"{det[i, j, 1]:.3f},{det[i, j, 2]:.3f},{prev[i, j, 0]:.3f},{prev[i, j, 2]:.3f},{fc[i, j]:.2f},"
+            f"{ft[i, j]:.2f},{sm['status'].values[i, j]}"
         )
 open(f"{d}/map_summary.csv", "w").write("\n".join(rows) + "\n")

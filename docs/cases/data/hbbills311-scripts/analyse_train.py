@@ -60,24 +60,26 @@ for name, a in (
     ins = osc & (Rr >= 300) & (Rr <= 800)
     print(
         f"{name:22s} max {a[i]:.2f} mm at R={Rr[i]:.0f}, {Vv[i]:.1f} m/s; <=3 mm at {np.mean(a <= 3) * 100:.0f}%; "
-        f"<=0.3 mm at {np.mean(a <= 0.3) * 100:.0f}%; >{thr} mm at {osc.sum()} of {len(a)} pts, of them in R 300-800: {ins.sum()}; "
-        f"median {np.median(a):.2f}; R<1000: max {a[Rr < 1000].max():.2f}, <=0.5 at {np.mean(a[Rr < 1000] <= 0.5) * 100:.0f}%"
+        f"<=0.3 mm at {np.mean(a <= 0.3) * 100:.0f}%; >{thr} mm at {osc.sum()} of {len(a)} pts, of them in R "
+        f"300-800: {ins.sum()}; "
+        f"median {np.median(a):.2f}; R<1000: max {a[Rr < 1000].max():.2f}, <=0.5 at "
+        f"{np.mean(a[Rr < 1000] <= 0.5) * 100:.0f}%"
     )
 print("outer buffer 2-3 > 0 at", int((Fout > 0).sum()), "of", len(Fout), "; inner 2-3 range", Fin.min(), Fin.max())
 print(
-    "trailing carbody: A_prev - A median %.2f, frac prev > A %.2f; freq median %.2f"
-    % (np.median(prev[:, 3] - qC), np.mean(prev[:, 3] > qC), np.median(ftc))
+    f"trailing carbody: A_prev - A median {np.median(prev[:, 3] - qC):.2f}, frac prev > A "
+    f"{np.mean(prev[:, 3] > qC):.2f}; freq median {np.median(ftc):.2f}"
 )
 print(
-    "printed vs detrended, max diff: central C %.2f, trailing C %.2f"
-    % (np.max(np.abs(pC - cC)), np.max(np.abs(qC - tC)))
+    f"printed vs detrended, max diff: central C {np.max(np.abs(pC - cC)):.2f}, trailing C {np.max(np.abs(qC - tC)):.2f}"
 )
 # per radius max table
 print("R | central C/L/T max | trailing C/L/T max | inner buffer 2-3 [kN] range")
 for r in R:
     m = Rr == r
     print(
-        f"{r:.0f} | {cC[m].max():.2f} / {cL[m].max():.2f} / {cT[m].max():.2f} | {tC[m].max():.2f} / {tL[m].max():.2f} / {tT[m].max():.2f} | {Fin[m].min():.0f}-{Fin[m].max():.0f} | n={m.sum()}"
+        f"{r:.0f} | {cC[m].max():.2f} / {cL[m].max():.2f} / {cT[m].max():.2f} | {tC[m].max():.2f} / "
+        f"{tL[m].max():.2f} / {tT[m].max():.2f} | {Fin[m].min():.0f}-{Fin[m].max():.0f} | n={m.sum()}"
     )
 hdr = (
     "R_m,ncla_m_s2,speed_m_s,"
@@ -87,7 +89,8 @@ hdr = (
         for w in ("central", "trailing")
         for b in ("carbody", "leading", "trailing")
     )
-    + ",freq_central_carbody_Hz,freq_trailing_carbody_Hz,freq_trailing_trailing_ws_Hz,inner_buffer_2_3_kN,outer_buffer_2_3_kN,inner_buffer_1_2_kN"
+    + ",freq_central_carbody_Hz,freq_trailing_carbody_Hz,freq_trailing_trailing_ws_Hz,inner_buffer_2_3_kN,"
+    "outer_buffer_2_3_kN,inner_buffer_1_2_kN"
 )
 if var == "A_y_detrended":
     np.savetxt(f"{d}/train_map_summary.csv", X, delimiter=",", header=hdr, comments="", fmt="%.4g")

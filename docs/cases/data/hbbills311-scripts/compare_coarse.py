@@ -47,10 +47,10 @@ for R in coarse_R:
 print("\n".join(lines))
 dc, dt = np.array(dc), np.array(dt)
 print(
-    "carbody new-old: median %.2f, max |d| %.2f, mean |d| %.2f" % (np.median(dc), np.abs(dc).max(), np.abs(dc).mean())
+    f"carbody new-old: median {np.median(dc):.2f}, max |d| {np.abs(dc).max():.2f}, mean |d| {np.abs(dc).mean():.2f}"
 )
 print(
-    "trailing new-old: median %.2f, max |d| %.2f, mean |d| %.2f" % (np.median(dt), np.abs(dt).max(), np.abs(dt).mean())
+    f"trailing new-old: median {np.median(dt):.2f}, max |d| {np.abs(dt).max():.2f}, mean |d| {np.abs(dt).mean():.2f}"
 )
 print(
     "n points |d|>0.5 carbody", int((np.abs(dc) > 0.5).sum()), "trailing", int((np.abs(dt) > 0.5).sum()), "of", len(dc)

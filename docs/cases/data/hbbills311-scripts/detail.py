@@ -23,7 +23,8 @@ for i in np.flatnonzero(R < 1000):
     j = np.flatnonzero(A[i, :, 1] > 0.5)
     if len(j):
         print(
-            f"  R={R[i]:.0f}: leading > 0.5 mm from {V[i, j[0]]:.1f} m/s (ncla {nc[j[0]]:+.1f}), max {A[i, :, 1].max():.2f}"
+            f"  R={R[i]:.0f}: leading > 0.5 mm from {V[i, j[0]]:.1f} m/s (ncla {nc[j[0]]:+.1f}), max "
+            f"{A[i, :, 1].max():.2f}"
         )
 # point 2
 print("point 2 per radius: rho carbody, rho trailing; carbody A (prev) at each ncla")
@@ -37,8 +38,8 @@ for i in np.flatnonzero(R <= 750):
     print("        T " + " ".join(f"{a:.2f}({f:.1f})" for a, f in zip(A[i, :, 2], ft[i])))
 m = R <= 750
 print(
-    "carbody R<=750: A_prev > A at %d of %d points; median ratio A/A_prev %.2f; freq median %.2f"
-    % ((prev[m, :, 0] > A[m, :, 0]).sum(), A[m, :, 0].size, np.median(A[m, :, 0] / prev[m, :, 0]), np.median(fc[m]))
+    f"carbody R<=750: A_prev > A at {(prev[m, :, 0] > A[m, :, 0]).sum()} of {A[m, :, 0].size} points; "
+    f"median ratio A/A_prev {np.median(A[m, :, 0] / prev[m, :, 0]):.2f}; freq median {np.median(fc[m]):.2f}"
 )
 # point 3
 print("point 3: R>1000 per radius argmax ncla idx carbody/trailing, values at ncla -0.4")

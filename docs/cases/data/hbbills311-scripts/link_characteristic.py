@@ -11,18 +11,13 @@ import json
 import sys
 import time
 
+from link_variants import pick  # this folder's shared variants
+
 from raildyn import params
 from raildyn.cases.hbbills311_curve import continuation, steady_map
 from raildyn.models.freight_wagon import FreightWagon
 
-VARIANTS = {
-    "bundled": {},
-    "lateral T0 x0.3": {"uic_link.lateral_T0": 0.0159},
-    "lateral k1 x0.5": {"uic_link.lateral_k1": "5.19 1/m"},
-    "lateral T0 x0.3, k1 x0.5": {"uic_link.lateral_T0": 0.0159, "uic_link.lateral_k1": "5.19 1/m"},
-    "all thresholds x0.3": {"uic_link.lateral_T0": 0.0159,
-                            "uic_link.longitudinal_T0i": [0.006309, 0.004275, 0.000834, 0.006177]},
-}
+VARIANTS = pick('bundled', 'lateral T0 x0.3', 'lateral k1 x0.5', 'lateral T0 x0.3, k1 x0.5', 'all thresholds x0.3')
 SPEEDS = (28.0, 26.0, 24.0, 22.0, 20.0, 18.0, 16.0, 14.0, 12.0)
 
 names = sys.argv[1:] or list(VARIANTS)

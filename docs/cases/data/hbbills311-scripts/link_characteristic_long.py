@@ -8,16 +8,14 @@ speed and held 60 s; A_y over the last 4 s and the 4 s before (a) / last 3 s (b)
 
 import json
 
+from link_variants import pick  # this folder's shared variants
+
 from raildyn import params
 from raildyn.cases.hbbills311_curve import continuation, steady_map
 from raildyn.models.freight_wagon import FreightWagon
 from raildyn.track.layout import speed_for_ncla
 
-VARIANTS = {
-    "bundled": {},
-    "lateral k1 x0.5": {"uic_link.lateral_k1": "5.19 1/m"},
-    "lateral T0 x3 (last session)": {"uic_link.lateral_T0": 0.159},
-}
+VARIANTS = pick('bundled', 'lateral k1 x0.5', 'lateral T0 x3 (last session)')
 BODIES = ("carbody", "wheelset1", "wheelset2")
 p0 = params.load("hbbills311")
 cant = p0.values.track.cant

@@ -8,16 +8,13 @@ down 22 -> 8 m/s) for the soft-link variants; carbody and trailing-wheelset A_y 
 import json
 
 import numpy as np
+from link_variants import pick  # this folder's shared variants
 
 from raildyn import params
 from raildyn.cases.hbbills311_curve import ramp
 from raildyn.models.freight_wagon import FreightWagon
 
-VARIANTS = {
-    "bundled": {},
-    "lateral k1 x0.5": {"uic_link.lateral_k1": "5.19 1/m"},
-    "lateral k1 x0.25": {"uic_link.lateral_k1": "2.595 1/m"},
-}
+VARIANTS = pick('bundled', 'lateral k1 x0.5', 'lateral k1 x0.25')
 p0 = params.load("hbbills311")
 for name, ch in VARIANTS.items():
     m = FreightWagon(p0.with_values(ch) if ch else p0)

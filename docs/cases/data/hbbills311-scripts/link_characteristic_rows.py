@@ -12,18 +12,14 @@ import sys
 import time
 
 import numpy as np
+from link_variants import pick  # this folder's shared variants
 
 from raildyn import params
 from raildyn.cases.hbbills311_curve import continuation, steady_map
 from raildyn.models.freight_wagon import FreightWagon
 
-VARIANTS = {
-    "bundled": {},
-    "lateral k1 x0.5": {"uic_link.lateral_k1": "5.19 1/m"},
-    "lateral k1 x0.25": {"uic_link.lateral_k1": "2.595 1/m"},
-    "lateral k1 x0.5, k x0.5": {"uic_link.lateral_k1": "5.19 1/m", "uic_link.lateral_k": "1.705 1/m"},
-    "Bouc-Wen n = 4 (rounded loop)": {"numerics.bouc_wen_n": 4.0},
-}
+VARIANTS = pick('bundled', 'lateral k1 x0.5', 'lateral k1 x0.25', 'lateral k1 x0.5, k x0.5',
+                'Bouc-Wen n = 4 (rounded loop)')
 NCLA = tuple(np.round(np.linspace(-0.8, 0.8, 9), 2))
 BODIES = ("carbody", "wheelset1", "wheelset2")
 

@@ -9,15 +9,13 @@ slowly decaying curve-entry transient.
 import json
 import time
 
+from link_variants import pick  # this folder's shared variants
+
 from raildyn import params
 from raildyn.cases.hbbills311_curve import steady_map
 from raildyn.models.freight_wagon import FreightWagon
 
-VARIANTS = {
-    "bundled": {},
-    "lateral k1 x0.5": {"uic_link.lateral_k1": "5.19 1/m"},
-    "lateral k1 x0.25": {"uic_link.lateral_k1": "2.595 1/m"},
-}
+VARIANTS = pick('bundled', 'lateral k1 x0.5', 'lateral k1 x0.25')
 POINTS = ((300.0, -0.4), (300.0, 0.4), (300.0, 0.8), (1500.0, -0.6), (1500.0, 0.0), (1500.0, 0.4))
 BODIES = ("carbody", "wheelset1", "wheelset2")
 

@@ -18,9 +18,11 @@ R = b.R.values
 for k, n in enumerate(("carbody", "leading", "trailing")):
     d = A60[:, :, k] - A20[:, :, k]
     big = R >= 1000
-    print(f"{n}: 60-20 s median {np.median(d):+.2f}, mean |d| {np.abs(d).mean():.2f}; R>=1000 mean |d| {np.abs(d[big]).mean():.2f}; "
+    print(f"{n}: 60-20 s median {np.median(d):+.2f}, mean |d| {np.abs(d).mean():.2f}; R>=1000 mean |d| "
+    f"{np.abs(d[big]).mean():.2f}; "
           f"R<1000 {np.abs(d[~big]).mean():.2f}; max 20 s {A20[:, :, k].max():.2f}, 60 s {A60[:, :, k].max():.2f}")
-rows = ["R_m,ncla_m_s2,speed_m_s,A_y_carbody_60s_mm,A_y_leading_60s_mm,A_y_trailing_60s_mm,A_y_carbody_20s_mm,A_y_leading_20s_mm,A_y_trailing_20s_mm"]
+rows = ["R_m,ncla_m_s2,speed_m_s,A_y_carbody_60s_mm,A_y_leading_60s_mm,A_y_trailing_60s_mm,A_y_carbody_20s_mm,"
+"A_y_leading_20s_mm,A_y_trailing_20s_mm"]
 V = b.speed.values
 for i, r in enumerate(R):
     for j, x in enumerate(b.ncla.values):

@@ -15,6 +15,6 @@ for tag in ("R300", "R1000"):
             for thr in (0.2, 0.5, 1.0, 3.0):
                 s = V[a > thr]
                 out.append(f">{thr}mm: {s.min():.1f}-{s.max():.1f}" if len(s) else f">{thr}mm: none")
-            print(tag, k, b, "max %.2f" % a.max(), "; ".join(out))
+            print(tag, k, b, f"max {a.max():.2f}", "; ".join(out))
         a = w["A_y"].sel(body="wheelset2").values * 1e3
         print("   trailing:", " ".join(f"{v:.1f}:{x:.2f}" for v, x in zip(V[::2], a[::2])))

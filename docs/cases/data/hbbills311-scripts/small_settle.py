@@ -21,17 +21,17 @@ for name, k in (("carbody", 0), ("trailing", 2)):
     r60 = [hc._rank_corr(V[i], A60[i, :, k]) for i in range(len(R))]
     print(
         name,
-        "rho>0.5 at 20 s: %d, at 60 s: %d of %d" % (np.sum(np.array(r20) > 0.5), np.sum(np.array(r60) > 0.5), len(R)),
+        f"rho>0.5 at 20 s: {np.sum(np.array(r20) > 0.5)}, at 60 s: {np.sum(np.array(r60) > 0.5)} of {len(R)}",
     )
     print("   ", " ".join(f"{r:.0f}:{x:+.2f}->{y:+.2f}" for r, x, y in zip(R, r20, r60)))
 c20, c60 = A20[:, :, 0], A60[:, :, 0]
 print(
-    "carbody 20 -> 60 s: median %.2f -> %.2f mm, max %.2f -> %.2f; <=0.3 mm at %d -> %d of %d"
-    % (np.median(c20), np.median(c60), c20.max(), c60.max(), (c20 <= 0.3).sum(), (c60 <= 0.3).sum(), c20.size)
+    f"carbody 20 -> 60 s: median {np.median(c20):.2f} -> {np.median(c60):.2f} mm, max {c20.max():.2f} -> "
+    f"{c60.max():.2f}; <=0.3 mm at {(c20 <= 0.3).sum()} -> {(c60 <= 0.3).sum()} of {c20.size}"
 )
 t20, t60 = A20[:, :, 2], A60[:, :, 2]
 print(
-    "trailing 20 -> 60 s: median |diff| %.3f, max |diff| %.2f" % (np.median(np.abs(t60 - t20)), np.abs(t60 - t20).max())
+    f"trailing 20 -> 60 s: median |diff| {np.median(np.abs(t60 - t20)):.3f}, max |diff| {np.abs(t60 - t20).max():.2f}"
 )
 for i, r in enumerate(R):
     print(
@@ -50,6 +50,7 @@ rows = [
 for i, r in enumerate(R):
     for j, x in enumerate(b.ncla.values):
         rows.append(
-            f"{r:.0f},{x:.1f},{V[i, j]:.2f},{c20[i, j]:.3f},{c60[i, j]:.3f},{t20[i, j]:.3f},{t60[i, j]:.3f},{A60[i, j, 1]:.3f}"
+            f"{r:.0f},{x:.1f},{V[i, j]:.2f},{c20[i, j]:.3f},{c60[i, j]:.3f},{t20[i, j]:.3f},{t60[i, j]:.3f},"
+            f"{A60[i, j, 1]:.3f}"
         )
 open("docs/cases/data/hbbills311-map-small-radii-settle60.csv", "w").write("\n".join(rows) + "\n")

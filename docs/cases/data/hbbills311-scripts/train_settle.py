@@ -20,11 +20,13 @@ a = load("out/sweep-hbbills311-train-map")
 b = load(sys.argv[1] if len(sys.argv) > 1 else "out/sweep-train-reduced-settle60")
 rows = []
 print(
-    "R ncla V | trailing carbody det 20s -> 60s (prev 60s, f) | central carbody 20 -> 60 | trailing wagon trailing ws 20 -> 60 (f)"
+    "R ncla V | trailing carbody det 20s -> 60s (prev 60s, f) | central carbody 20 -> 60 | trailing wagon trailing "
+    "ws 20 -> 60 (f)"
 )
 for k in sorted(b):
     s, t = a[k], b[k]
-    g = lambda d, n: d[f"A_y_detrended_{n} [mm]"]
+    def g(d, n):
+        return d[f"A_y_detrended_{n} [mm]"]
     rows.append(
         [
             k[0],
@@ -44,8 +46,8 @@ for k in sorted(b):
         ]
     )
     print(
-        "%5d %+.1f %5.1f | %.2f -> %.2f (%.2f, %.2f Hz) | %.2f -> %.2f | %.2f -> %.2f (%.1f Hz) | central T %.2f -> %.2f"
-        % tuple(rows[-1])
+        "{:5.0f} {:+.1f} {:5.1f} | {:.2f} -> {:.2f} ({:.2f}, {:.2f} Hz) | {:.2f} -> {:.2f} | {:.2f} -> {:.2f} "
+        "({:.1f} Hz) | central T {:.2f} -> {:.2f}".format(*rows[-1])
     )
 X = np.array(rows)
 np.savetxt(
@@ -57,6 +59,6 @@ np.savetxt(
     header="R_m,ncla_m_s2,speed_m_s,Ay_det_trailing_carbody_20s_mm,Ay_det_trailing_carbody_60s_mm,Ay_prev_trailing_carbody_60s_mm,freq_trailing_carbody_60s_Hz,Ay_det_central_carbody_20s_mm,Ay_det_central_carbody_60s_mm,Ay_det_trailing_wagon_trailing_ws_20s_mm,Ay_det_trailing_wagon_trailing_ws_60s_mm,freq_trailing_wagon_trailing_ws_60s_Hz,Ay_det_central_trailing_ws_20s_mm,Ay_det_central_trailing_ws_60s_mm",
 )
 print(
-    "trailing carbody <=0.3 mm: 20 s %d, 60 s %d of %d; median 20 s %.2f, 60 s %.2f"
-    % ((X[:, 3] <= 0.3).sum(), (X[:, 4] <= 0.3).sum(), len(X), np.median(X[:, 3]), np.median(X[:, 4]))
+    f"trailing carbody <=0.3 mm: 20 s {(X[:, 3] <= 0.3).sum()}, 60 s {(X[:, 4] <= 0.3).sum()} of {len(X)}; "
+    f"median 20 s {np.median(X[:, 3]):.2f}, 60 s {np.median(X[:, 4]):.2f}"
 )

@@ -366,6 +366,12 @@ class AxleGuardLaw(Block):
     clearance_longitudinal: Quantity("m", ge=0, doc="longitudinal clearance")
 
 
+def _five_coefficients(k, what: str, eq: int) -> None:
+    """The force polynomials of seed 002 (buffers eq. 11, draw gear eq. 15) have the five coefficients k0..k4."""
+    if len(k) != 5:
+        raise ValueError(f"{what} k needs the 5 coefficients k0..k4 of eq. ({eq}), got {len(k)}")
+
+
 class BuffersLaw(Block):
     """A buffer pair (seed 002, eqs. 6-14): force polynomial, damping, head radius, friction across the heads,
     lateral spacing (the height of the buffer axes is the schema's: the connection points, or
@@ -380,8 +386,7 @@ class BuffersLaw(Block):
 
     @model_validator(mode="after")
     def _five(self):
-        if len(self.k) != 5:
-            raise ValueError(f"buffers k needs the 5 coefficients k0..k4 of eq. (11), got {len(self.k)}")
+        _five_coefficients(self.k, "buffers", 11)
         return self
 
 
@@ -394,8 +399,7 @@ class DrawGearLaw(Block):
 
     @model_validator(mode="after")
     def _five(self):
-        if len(self.k) != 5:
-            raise ValueError(f"draw gear k needs the 5 coefficients k0..k4 of eq. (15), got {len(self.k)}")
+        _five_coefficients(self.k, "draw gear", 15)
         return self
 
 
